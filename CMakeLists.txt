@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SHADELAB_TESTS "Build the test suite" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Shaders.cmake)
+
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# GLSL -> SPIR-V at build time, embedded in the binary. Each fragment shader is also built with
+# WRITE_ID, which adds the primitive-ID attachment the oracle tests read.
+shadelab_add_shaders(shadelab_shaders
+  INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders
+  MODULES
+    flat.vert flat.frag flat.frag:WRITE_ID
+    gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
+    phong.vert phong.frag phong.frag:WRITE_ID)
+
+add_library(shadelab_core STATIC
+  src/scene/scene.cpp
+  src/scene/scene_json.cpp
+  src/mesh/primitives.cpp
+  src/mesh/normals.cpp
+  src/mesh/obj.cpp
+  src/shading/lighting.cpp
+  src/shading/oracle.cpp
+  src/image/image.cpp
+  src/gpu/context.cpp
+  src/gpu/resources.cpp
+  src/gpu/pipelines.cpp
+  src/gpu/scene_gpu.cpp
+  src/gpu/frame.cpp
+  src/render/prepare.cpp
+  src/render/renderer.cpp
+  src/app/render_command.cpp)
+target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(shadelab_core
+  PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
+  PRIVATE shadelab_shaders tinyobjloader::tinyobjloader PkgConfig::STB Threads::Threads)
+shadelab_warnings(shadelab_core)
+
+add_executable(shadelab src/app/main.cpp)
+target_link_libraries(shadelab PRIVATE shadelab_core)
+shadelab_warnings(shadelab)
+install(TARGETS shadelab RUNTIME DESTINATION bin)
+
+if(SHADELAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
