@@ -1,0 +1,22 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Flat shading: one face normal per triangle, the model evaluated at the triangle's centroid.
+// The mesh is de-indexed, so the three vertices of a triangle carry the same face normal and centroid,
+// and the fragment shader takes the provoking vertex's colour unchanged.
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_face_normal;
+layout(location = 2) in vec3 in_centroid;
+
+layout(location = 0) flat out vec3 out_color;
+layout(location = 1) flat out uint out_object;
+
+void main() {
+    ObjectData object = objects[gl_InstanceIndex];
+    gl_Position = frame.view_proj * (object.model * vec4(in_position, 1.0));
+    vec3 C = (object.model * vec4(in_centroid, 1.0)).xyz;
+    vec3 N = safe_normalize(mat3(object.normal_matrix) * in_face_normal);
+    out_color = illuminate(C, N, object);
+    out_object = uint(gl_InstanceIndex);
+}

@@ -1,0 +1,61 @@
+// THE illumination model, written once. Every variant includes this file; src/shading/lighting.cpp
+// mirrors it term for term with the same names, in double precision, as the tests' oracle.
+//
+//   I = sum over lights of  la*ma + ld*md*max(N.L, 0) + ls*ms*max(V.R, 0)^n,   R = 2(N.L)N - L
+//
+// with no specular where N.L <= 0. Blinn-Phong (beyond the seed) replaces V.R by N.H, H = normalize(L+V).
+// The sum is not clamped here: each variant clamps once, at the end.
+#include "scene.glsl"
+
+// normalize() of a zero vector is undefined in GLSL (NaN on most drivers); a zero vector stays zero,
+// so a degenerate normal or a light at the surface point lights with ambient only instead of NaN.
+vec3 safe_normalize(vec3 v) {
+    float len2 = dot(v, v);
+    return len2 > 0.0 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// max(x, 0)^n. GLSL's pow is undefined for x < 0 and for 0^0, so x <= 0 gives 0 without calling it.
+float specular_power(float x, float n) {
+    return x > 0.0 ? pow(x, n) : 0.0;
+}
+
+// L: the unit vector from P to the light. Point: normalize(position - P); directional: -normalize(direction).
+vec3 light_vector(LightData light, vec3 P) {
+    return safe_normalize(light.position.xyz - P * light.position.w);
+}
+
+// The model at world-space point P with unit normal N, for one object's material.
+vec3 illuminate(vec3 P, vec3 N, ObjectData object) {
+    vec3 ma = object.ambient.rgb;
+    vec3 md = object.diffuse.rgb;
+    vec3 ms = object.specular.rgb;
+    float n = object.specular.w;
+    vec3 V = safe_normalize(frame.eye.xyz - P);
+    vec3 I = vec3(0.0);
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        LightData light = frame.lights[i];
+        vec3 la = light.ambient.rgb;
+        vec3 ld = light.diffuse.rgb;
+        vec3 ls = light.specular.rgb;
+        vec3 L = light_vector(light, P);
+        float NdotL = dot(N, L);
+        if ((TERMS & SHADELAB_TERM_AMBIENT) != 0)
+            I += la * ma;
+        if (NdotL > 0.0) {
+            if ((TERMS & SHADELAB_TERM_DIFFUSE) != 0)
+                I += ld * md * NdotL;
+            if ((TERMS & SHADELAB_TERM_SPECULAR) != 0) {
+                float base;
+                if (BLINN) {
+                    vec3 H = safe_normalize(L + V);
+                    base = dot(N, H);
+                } else {
+                    vec3 R = 2.0 * NdotL * N - L;
+                    base = dot(V, R);
+                }
+                I += ls * ms * specular_power(base, n);
+            }
+        }
+    }
+    return I;
+}

@@ -1,0 +1,22 @@
+// Constants shared by the C++ code and the GLSL shaders, so the two cannot drift apart.
+#ifndef SHADELAB_SHARED_H
+#define SHADELAB_SHARED_H
+
+#define SHADELAB_MAX_LIGHTS 8
+
+// Bits of the TERMS specialisation constant: which terms of the model a pipeline evaluates.
+#define SHADELAB_TERM_AMBIENT 1
+#define SHADELAB_TERM_DIFFUSE 2
+#define SHADELAB_TERM_SPECULAR 4
+#define SHADELAB_TERM_ALL 7
+
+// Specialisation constant IDs.
+#define SHADELAB_SPEC_LIGHT_COUNT 0
+#define SHADELAB_SPEC_TERMS 1
+#define SHADELAB_SPEC_BLINN 2
+
+// Descriptor bindings of set 0.
+#define SHADELAB_BINDING_FRAME 0
+#define SHADELAB_BINDING_OBJECTS 1
+
+#endif
