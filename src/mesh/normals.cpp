@@ -1,0 +1,185 @@
+// Face and vertex normals. Everything is summed in double: a vertex of a fine mesh adds many nearly
+// parallel unit vectors, and the normal must not depend on the order they come in by more than rounding.
+#include "mesh/normals.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace shadelab {
+namespace {
+
+// A triangle is degenerate when |cross| <= kDegenerate * (longest edge)^2, i.e. its height is below a
+// millionth of its length. Positions are floats: three collinear points rounded to float land at about
+// 1e-8 .. 1e-6 on this scale, and the "normal" of such a sliver is rounding noise pointing anywhere.
+// Tessellations sit far above it: primitives at the scene reader's limit of 4096 segments stay above 1e-4
+// (only a torus whose minor radius is within 0.1% of its major gets near 1e-6, at its inner equator).
+constexpr double kDegenerate = 1e-6;
+
+struct Face {
+    glm::dvec3 normal{0};  // unit, or zero for a degenerate face
+    bool usable = false;   // false: degenerate (or non-finite), so it adds nothing to any vertex
+};
+
+Face make_face(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2) {
+    const glm::dvec3 e01 = p1 - p0, e02 = p2 - p0, e12 = p2 - p1;
+    const glm::dvec3 cross = glm::cross(e01, e02);
+    const double longest2 = std::max({glm::dot(e01, e01), glm::dot(e02, e02), glm::dot(e12, e12)});
+    const double length = glm::length(cross);
+    // Written so that NaN and infinite coordinates also count as degenerate.
+    if (!(length > kDegenerate * longest2) || !std::isfinite(length)) return {};
+    return {cross / length, true};
+}
+
+// Exact positions as keys, -0 folded into +0 so that it welds with 0.
+struct PositionKey {
+    std::array<uint32_t, 3> bits;
+    bool operator==(const PositionKey&) const = default;
+};
+struct PositionHash {
+    size_t operator()(const PositionKey& k) const {
+        return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^ (size_t(k.bits[2]) * 83492791u);
+    }
+};
+PositionKey key_of(const glm::vec3& p) {
+    PositionKey key{};
+    for (int i = 0; i < 3; ++i) {
+        const float x = p[i] + 0.0f;  // -0 + 0 = +0
+        std::memcpy(&key.bits[i], &x, sizeof x);
+    }
+    return key;
+}
+
+// The corners (3 * face + k) around each welded position, in face order, as offsets into one array.
+struct Incidence {
+    std::vector<uint32_t> group_of_vertex;
+    std::vector<uint32_t> start;  // group g's corners are corners[start[g] .. start[g + 1])
+    std::vector<uint32_t> corners;
+};
+
+Incidence weld(const Mesh& mesh) {
+    Incidence inc;
+    std::unordered_map<PositionKey, uint32_t, PositionHash> group_of_position;
+    inc.group_of_vertex.reserve(mesh.positions.size());
+    for (const glm::vec3& p : mesh.positions) {
+        auto [it, added] = group_of_position.emplace(key_of(p), static_cast<uint32_t>(group_of_position.size()));
+        inc.group_of_vertex.push_back(it->second);
+    }
+    inc.start.assign(group_of_position.size() + 1, 0);
+    for (uint32_t v : mesh.indices) ++inc.start[inc.group_of_vertex[v] + 1];
+    for (size_t g = 1; g < inc.start.size(); ++g) inc.start[g] += inc.start[g - 1];
+    inc.corners.resize(mesh.indices.size());
+    std::vector<uint32_t> fill(inc.start.begin(), inc.start.end() - 1);
+    for (size_t c = 0; c < mesh.indices.size(); ++c) {
+        inc.corners[fill[inc.group_of_vertex[mesh.indices[c]]]++] = static_cast<uint32_t>(c);
+    }
+    return inc;
+}
+
+double corner_weight(NormalMode mode, const glm::dvec3& p, const glm::dvec3& next, const glm::dvec3& prev) {
+    const glm::dvec3 a = next - p, b = prev - p;
+    switch (mode) {
+    case NormalMode::Angle: return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+    case NormalMode::Area: return glm::length(glm::cross(a, b));  // twice the area; only ratios matter
+    case NormalMode::Uniform: return 1;
+    case NormalMode::Mesh: break;
+    }
+    return 0;
+}
+
+} // namespace
+
+glm::vec3 face_normal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    return glm::vec3(make_face(p0, p1, p2).normal);
+}
+
+void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg) {
+    // Broken preconditions are the caller's bug, not bad input: invalid_argument, not InputError.
+    const auto require = [](bool ok, const char* what) {
+        if (!ok) throw std::invalid_argument(std::string("compute_vertex_normals: ") + what);
+    };
+    require(mode != NormalMode::Mesh, "NormalMode::Mesh names no weighting");
+    require(!std::isnan(crease_angle_deg), "crease angle is NaN");
+    require(mesh.indices.size() % 3 == 0, "index count is not a multiple of 3");
+    const size_t vertex_count = mesh.positions.size();
+    require(std::all_of(mesh.indices.begin(), mesh.indices.end(), [&](uint32_t v) { return v < vertex_count; }),
+            "index out of range");
+
+    const size_t corner_count = mesh.indices.size();
+    std::vector<Face> faces(corner_count / 3);
+    std::vector<double> weight(corner_count, 0.0);
+    for (size_t f = 0; f < faces.size(); ++f) {
+        const glm::dvec3 p[3] = {mesh.positions[mesh.indices[3 * f]], mesh.positions[mesh.indices[3 * f + 1]],
+                                 mesh.positions[mesh.indices[3 * f + 2]]};
+        faces[f] = make_face(p[0], p[1], p[2]);
+        if (!faces[f].usable) continue;
+        for (int k = 0; k < 3; ++k) weight[3 * f + k] = corner_weight(mode, p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+    }
+    const Incidence inc = weld(mesh);
+
+    // At 180 every face around a position counts, even one facing the opposite way (whose dot may round
+    // to just below -1). Below it, a face counts for a corner when its normal is within the crease of the
+    // corner's own face, the boundary included (faces split only at *more* than the crease); the 1e-12
+    // keeps that true despite rounding, and keeps coplanar faces together at crease 0.
+    const bool smooth_all = crease_angle_deg >= 180;
+    const double min_dot = std::cos(glm::radians(std::clamp(crease_angle_deg, 0.0, 180.0))) - 1e-12;
+
+    const auto corner_normal = [&](size_t c) -> glm::vec3 {
+        const Face& own = faces[c / 3];
+        const uint32_t group = inc.group_of_vertex[mesh.indices[c]];
+        glm::dvec3 sum(0);
+        double total = 0;
+        const Face* first = nullptr;
+        for (uint32_t i = inc.start[group]; i < inc.start[group + 1]; ++i) {
+            const uint32_t other = inc.corners[i];
+            const Face& face = faces[other / 3];
+            if (!face.usable) continue;
+            // A degenerate corner has no direction of its own to compare with, so it takes all faces.
+            if (!smooth_all && own.usable && glm::dot(face.normal, own.normal) < min_dot) continue;
+            if (!first) first = &face;
+            sum += weight[other] * face.normal;
+            total += weight[other];
+        }
+        // A sum this small against its weights is cancellation (a two-sided sheet), not a direction.
+        const double length = glm::length(sum);
+        if (length > 1e-12 * total) return glm::vec3(sum / length);
+        if (first) return glm::vec3(first->normal);
+        return {0, 0, 1};
+    };
+
+    // Each corner's normal goes to its vertex. The first normal a vertex gets keeps its index; a corner
+    // whose normal differs (split by the crease) gets a copy of the vertex, shared with any other corner
+    // of that vertex with the same normal. Corners with the same set of faces sum them in the same order,
+    // so equal means bit-equal. Vertices in no triangle keep (0, 0, 1).
+    std::vector<glm::vec3> normals(vertex_count, glm::vec3(0, 0, 1));
+    std::vector<bool> assigned(vertex_count, false);
+    std::unordered_map<uint32_t, std::vector<uint32_t>> copies;  // original vertex -> its extra vertices
+    for (size_t c = 0; c < corner_count; ++c) {
+        const uint32_t v = mesh.indices[c];
+        const glm::vec3 n = corner_normal(c);
+        if (!assigned[v]) {
+            normals[v] = n;
+            assigned[v] = true;
+            continue;
+        }
+        if (normals[v] == n) continue;
+        std::vector<uint32_t>& extra = copies[v];
+        auto it = std::find_if(extra.begin(), extra.end(), [&](uint32_t e) { return normals[e] == n; });
+        if (it != extra.end()) {
+            mesh.indices[c] = *it;
+            continue;
+        }
+        const uint32_t copy = static_cast<uint32_t>(mesh.positions.size());
+        mesh.positions.push_back(mesh.positions[v]);
+        normals.push_back(n);
+        extra.push_back(copy);
+        mesh.indices[c] = copy;
+    }
+    mesh.normals = std::move(normals);
+}
+
+} // namespace shadelab

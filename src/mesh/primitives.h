@@ -1,0 +1,20 @@
+// Tessellated primitives in object space, with their exact analytic vertex normals.
+#pragma once
+#include "mesh/mesh.h"
+
+namespace shadelab {
+
+// UV sphere of radius 1, poles on +-Y. segments >= 3 around Y, rings >= 2 from pole to pole.
+// Pole caps are single triangles (no zero-area triangles are emitted).
+Mesh make_sphere(int segments, int rings);
+// Icosahedron of radius 1, each face split into 4 `subdivisions` times (0 = the icosahedron, 20 triangles).
+Mesh make_icosphere(int subdivisions);
+// Torus around the Y axis: tube centre at distance `major` from the origin, tube radius `minor`.
+// segments >= 3 around Y, rings >= 3 around the tube.
+Mesh make_torus(double major, double minor, int segments, int rings);
+// The cube [-1,1]^3 with 24 vertices: a normal per face.
+Mesh make_cube();
+// The square [-1,1]^2 in XZ at y = 0, normal +Y, with subdivisions x subdivisions cells (subdivisions >= 1).
+Mesh make_plane(int subdivisions);
+
+} // namespace shadelab

@@ -1,0 +1,251 @@
+// Face normals from winding, and averaged vertex normals against analytic ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "mesh/normals.h"
+#include "mesh/primitives.h"
+
+namespace shadelab {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+void expect_near(const glm::vec3& got, const glm::dvec3& want, double tolerance = 1e-6) {
+    EXPECT_LT(glm::length(glm::dvec3(got) - want), tolerance)
+        << "got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", " << want.y << ", "
+        << want.z << ")";
+}
+
+// Largest angle in degrees between each vertex normal and the unit vector `expected` gives for it.
+template <class Expected>
+double max_angle_error_deg(const Mesh& mesh, Expected expected) {
+    double worst = 0;
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+        const double c = glm::dot(glm::normalize(glm::dvec3(mesh.normals[v])), expected(v));
+        worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi);
+    }
+    return worst;
+}
+
+// The unit sphere's normal is its position.
+double sphere_error_deg(const Mesh& mesh) {
+    return max_angle_error_deg(mesh, [&](size_t v) { return glm::normalize(glm::dvec3(mesh.positions[v])); });
+}
+
+TEST(FaceNormal, FollowsCounterClockwiseWinding) {
+    expect_near(face_normal({0, 0, 0}, {1, 0, 0}, {0, 1, 0}), {0, 0, 1});
+    expect_near(face_normal({0, 0, 0}, {0, 1, 0}, {1, 0, 0}), {0, 0, -1});
+    // The triangle cutting the positive octant faces away from the origin.
+    const glm::dvec3 diagonal = glm::dvec3(1, 1, 1) / std::sqrt(3.0);
+    expect_near(face_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}), diagonal);
+    expect_near(face_normal({1, 0, 0}, {0, 0, 1}, {0, 1, 0}), -diagonal);
+    // Rotating the corners keeps the facing.
+    expect_near(face_normal({0, 1, 0}, {0, 0, 1}, {1, 0, 0}), diagonal);
+}
+
+TEST(FaceNormal, IsUnitAndScaleFree) {
+    // A tiny but well-shaped triangle is not degenerate: the test is relative to its own size.
+    expect_near(face_normal({0, 0, 0}, {1e-20f, 0, 0}, {0, 1e-20f, 0}), {0, 0, 1});
+    expect_near(face_normal({0, 0, 0}, {1e20f, 0, 0}, {0, 0, -1e20f}), {0, 1, 0});
+    const glm::vec3 n = face_normal({0.3f, -2, 5}, {1.7f, 0.2f, 4}, {-1, 3, 2.5f});
+    EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+}
+
+TEST(FaceNormal, DegenerateTrianglesGiveZero) {
+    const glm::vec3 zero(0);
+    EXPECT_EQ(face_normal({1, 2, 3}, {1, 2, 3}, {1, 2, 3}), zero);   // one point
+    EXPECT_EQ(face_normal({0, 0, 0}, {1, 0, 0}, {1, 0, 0}), zero);   // a repeated vertex
+    EXPECT_EQ(face_normal({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), zero);   // collinear, exactly
+    // Collinear up to float rounding: |cross| is 2.5e-8 of the longest edge squared, and its direction noise.
+    EXPECT_EQ(face_normal({0.1f, 0.2f, 0.3f}, {0.4f, 0.5f, 0.6f}, {0.7f, 0.8f, 0.9f}), zero);
+    EXPECT_EQ(face_normal({0, 0, 0}, {NAN, 0, 0}, {0, 1, 0}), zero);
+    EXPECT_EQ(face_normal({0, 0, 0}, {INFINITY, 0, 0}, {0, 1, 0}), zero);
+}
+
+TEST(VertexNormals, AngleWeightedMatchesTheFineSphere) {
+    Mesh mesh = make_sphere(128, 64);
+    mesh.normals.assign(mesh.positions.size(), glm::vec3(1, 0, 0));  // replaced, not blended
+    compute_vertex_normals(mesh, NormalMode::Angle, 180);
+    ASSERT_EQ(mesh.positions.size(), size_t(2 + 63 * 129));  // no vertex added at crease 180
+    ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
+    // Cells are 2.8 degrees; the angle-weighted average is within 0.1 degree of the true normal.
+    EXPECT_LT(sphere_error_deg(mesh), 0.1);
+    for (const glm::vec3& n : mesh.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+}
+
+TEST(VertexNormals, AreaAndUniformAreCloseOnTheFineSphere) {
+    // These weightings are only first-order accurate on the uneven UV cells: within 1 degree at 128 x 64.
+    for (NormalMode mode : {NormalMode::Area, NormalMode::Uniform}) {
+        Mesh mesh = make_sphere(128, 64);
+        compute_vertex_normals(mesh, mode, 180);
+        EXPECT_LT(sphere_error_deg(mesh), 1.0) << static_cast<int>(mode);
+    }
+}
+
+TEST(VertexNormals, SeamCopiesShareOneNormal) {
+    // Column 0 and the doubled seam column sit at the same places; welded, they must agree exactly.
+    Mesh mesh = make_sphere(16, 8);
+    compute_vertex_normals(mesh, NormalMode::Angle, 180);
+    for (int ring = 0; ring < 7; ++ring) {
+        const size_t first = 1 + size_t(ring) * 17;
+        EXPECT_EQ(mesh.positions[first], mesh.positions[first + 16]);
+        EXPECT_EQ(mesh.normals[first], mesh.normals[first + 16]) << "ring " << ring + 1;
+    }
+}
+
+TEST(VertexNormals, WeldedIcosphereAndTorus) {
+    Mesh ico = make_icosphere(4);
+    compute_vertex_normals(ico, NormalMode::Angle, 180);
+    EXPECT_LT(sphere_error_deg(ico), 0.5);
+
+    const Mesh exact = make_torus(1.0, 0.4, 96, 48);
+    Mesh torus = exact;
+    compute_vertex_normals(torus, NormalMode::Angle, 180);
+    ASSERT_EQ(torus.positions.size(), exact.positions.size());
+    EXPECT_LT(max_angle_error_deg(torus, [&](size_t v) { return glm::dvec3(exact.normals[v]); }), 0.5);
+}
+
+TEST(VertexNormals, GenerousCreaseLeavesASmoothMeshAlone) {
+    // Neighbouring faces of a 32 x 16 sphere differ by about 11 degrees: a 45 degree crease splits nothing.
+    Mesh smooth = make_sphere(32, 16), creased = smooth;
+    compute_vertex_normals(smooth, NormalMode::Angle, 180);
+    compute_vertex_normals(creased, NormalMode::Angle, 45);
+    EXPECT_EQ(creased.positions, smooth.positions);
+    EXPECT_EQ(creased.indices, smooth.indices);
+    EXPECT_EQ(creased.normals, smooth.normals);
+}
+
+TEST(VertexNormals, CubeSmoothedAtCrease180PointsAlongTheDiagonals) {
+    // With angle weights each of a corner's three faces adds 90 degrees, however its square is split.
+    for (double crease : {180.0, 91.0}) {
+        Mesh mesh = make_cube();
+        compute_vertex_normals(mesh, NormalMode::Angle, crease);
+        ASSERT_EQ(mesh.positions.size(), 24u) << crease;
+        for (size_t v = 0; v < 24; ++v) {
+            expect_near(mesh.normals[v], glm::sign(glm::dvec3(mesh.positions[v])) / std::sqrt(3.0));
+        }
+    }
+    // Area and uniform weights depend on the diagonals, but still point into the corner's octant.
+    for (NormalMode mode : {NormalMode::Area, NormalMode::Uniform}) {
+        Mesh mesh = make_cube();
+        compute_vertex_normals(mesh, mode, 180);
+        for (size_t v = 0; v < 24; ++v) {
+            EXPECT_NEAR(glm::length(mesh.normals[v]), 1.0f, 1e-6f);
+            for (int i = 0; i < 3; ++i) EXPECT_GT(mesh.normals[v][i] * mesh.positions[v][i], 0.0f);
+        }
+    }
+}
+
+TEST(VertexNormals, CubeCreasedKeepsFaceNormals) {
+    for (NormalMode mode : {NormalMode::Angle, NormalMode::Area, NormalMode::Uniform}) {
+        for (double crease : {45.0, 89.0, 0.0}) {
+            Mesh mesh = make_cube();
+            compute_vertex_normals(mesh, mode, crease);
+            ASSERT_EQ(mesh.positions.size(), 24u);
+            for (size_t t = 0; t < 12; ++t) {
+                const uint32_t* i = &mesh.indices[3 * t];
+                const glm::vec3 fn = face_normal(mesh.positions[i[0]], mesh.positions[i[1]], mesh.positions[i[2]]);
+                for (int k = 0; k < 3; ++k) EXPECT_EQ(mesh.normals[i[k]], fn) << "crease " << crease;
+            }
+        }
+    }
+}
+
+TEST(VertexNormals, CreaseSplitsAWeldedCube) {
+    // 8 shared corners: a 45 degree crease must give each face its own copies, 3 per corner.
+    Mesh mesh;
+    for (int i = 0; i < 8; ++i) mesh.positions.emplace_back(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    const Mesh reference = make_cube();
+    for (const glm::vec3& p : reference.positions) {
+        mesh.indices.push_back(uint32_t((p.x > 0) | (p.y > 0) << 1 | (p.z > 0) << 2));
+    }
+    // make_cube's indices are 0..23 in vertex order, 4 per face; reuse its triangles on the welded corners.
+    std::vector<uint32_t> corner_of_vertex = mesh.indices;
+    mesh.indices.clear();
+    for (uint32_t i : reference.indices) mesh.indices.push_back(corner_of_vertex[i]);
+    const std::vector<uint32_t> before = mesh.indices;
+
+    compute_vertex_normals(mesh, NormalMode::Angle, 45);
+    EXPECT_EQ(mesh.positions.size(), 24u);
+    ASSERT_EQ(mesh.indices.size(), before.size());
+    for (size_t c = 0; c < before.size(); ++c) {
+        EXPECT_EQ(mesh.positions[mesh.indices[c]], mesh.positions[before[c]]) << "a corner moved";
+        EXPECT_EQ(mesh.normals[mesh.indices[c]], reference.normals[reference.indices[c]]);
+    }
+    for (size_t v = 0; v < 8; ++v) EXPECT_EQ(mesh.positions[v], glm::vec3(v & 1 ? 1 : -1, v & 2 ? 1 : -1, v & 4 ? 1 : -1));
+}
+
+TEST(VertexNormals, TwoSidedSheetFallsBackToTheFirstFace) {
+    // The same three corners wound both ways: at crease 180 the normals cancel, and the documented
+    // fallback is the first non-degenerate face, here +X.
+    Mesh sheet;
+    sheet.positions = {{0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    sheet.indices = {0, 1, 2, 0, 2, 1};
+    for (NormalMode mode : {NormalMode::Angle, NormalMode::Area, NormalMode::Uniform}) {
+        Mesh mesh = sheet;
+        compute_vertex_normals(mesh, mode, 180);
+        ASSERT_EQ(mesh.normals.size(), 3u);
+        for (const glm::vec3& n : mesh.normals) {
+            EXPECT_TRUE(finite(n));
+            EXPECT_EQ(n, glm::vec3(1, 0, 0));
+        }
+    }
+    // Below 180 the two sides are 180 degrees apart, so each side gets its own vertices.
+    Mesh mesh = sheet;
+    compute_vertex_normals(mesh, NormalMode::Angle, 90);
+    ASSERT_EQ(mesh.positions.size(), 6u);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(mesh.normals[mesh.indices[c]], glm::vec3(1, 0, 0));
+    for (int c = 3; c < 6; ++c) EXPECT_EQ(mesh.normals[mesh.indices[c]], glm::vec3(-1, 0, 0));
+}
+
+TEST(VertexNormals, DegenerateTrianglesAddNothingAndNeverNaN) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0},  // a good triangle facing -Z
+                      {0, 2, 0}, {5, 5, 5},             // 3: collinear with 0 and 1; 4: only in a point
+                      {NAN, 0, 0}, {7, 7, 7}};          // 6 is in no triangle at all
+    mesh.indices = {0, 1, 2,   // good
+                    0, 1, 3,   // collinear sliver through corners 0 and 1
+                    4, 4, 4,   // a point
+                    5, 0, 2};  // NaN corner
+    for (NormalMode mode : {NormalMode::Angle, NormalMode::Area, NormalMode::Uniform}) {
+        for (double crease : {180.0, 30.0}) {
+            SCOPED_TRACE("mode " + std::to_string(static_cast<int>(mode)) + " crease " + std::to_string(crease));
+            Mesh m = mesh;
+            compute_vertex_normals(m, mode, crease);
+            ASSERT_EQ(m.normals.size(), m.positions.size());
+            for (const glm::vec3& n : m.normals) {
+                EXPECT_TRUE(finite(n));
+                EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+            }
+            // Every corner at 0, 1 or 2 sees only the good face, whichever triangle it is in.
+            for (size_t c : {0, 1, 2, 3, 4, 10, 11}) EXPECT_EQ(m.normals[m.indices[c]], glm::vec3(0, 0, -1)) << c;
+            // Vertices with no usable face fall back to (0,0,1).
+            for (size_t v : {3, 4, 5, 6}) EXPECT_EQ(m.normals[v], glm::vec3(0, 0, 1)) << v;
+            EXPECT_EQ(m.positions.size(), mesh.positions.size());
+        }
+    }
+}
+
+TEST(VertexNormals, DegenerateNeighboursDoNotTiltASmoothNormal) {
+    // A sliver glued onto a fine sphere changes nothing: same mesh with and without it.
+    Mesh plain = make_sphere(32, 16);
+    Mesh with_sliver = plain;
+    with_sliver.indices.insert(with_sliver.indices.end(), {5, 5, 6});
+    compute_vertex_normals(plain, NormalMode::Angle, 180);
+    compute_vertex_normals(with_sliver, NormalMode::Angle, 180);
+    EXPECT_EQ(with_sliver.normals, plain.normals);
+}
+
+TEST(VertexNormals, MeshModeIsRejected) {
+    Mesh mesh = make_cube();
+    EXPECT_THROW(compute_vertex_normals(mesh, NormalMode::Mesh, 180), std::invalid_argument);
+}
+
+} // namespace
+} // namespace shadelab

@@ -1,0 +1,204 @@
+// OBJ loading: triangulation keeps the winding, normals come through or are left to be recomputed,
+// and every malformed file is an InputError naming the file (and the line, where there is one).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "mesh/normals.h"
+#include "mesh/obj.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path data_dir() {
+    if (const char* dir = std::getenv("SHADELAB_TEST_DATA")) return dir;
+    return fs::path(__FILE__).parent_path() / "data";
+}
+
+fs::path data(const char* name) {
+    return data_dir() / name;
+}
+
+// The message of the InputError that loading `path` throws; fails the test if it throws nothing.
+std::string load_error(const fs::path& path) {
+    try {
+        load_obj(path);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << path << " loaded, but should not";
+    return "";
+}
+
+void expect_contains(const std::string& message, const std::string& part) {
+    EXPECT_NE(message.find(part), std::string::npos) << "'" << message << "' lacks '" << part << "'";
+}
+
+// Every message is one line that starts with the file name as given.
+void expect_error(const char* file, const std::string& part) {
+    const fs::path path = data(file);
+    const std::string message = load_error(path);
+    EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    expect_contains(message, part);
+}
+
+double area(const Mesh& mesh, size_t t, glm::dvec3* normal = nullptr) {
+    const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]], b = mesh.positions[mesh.indices[3 * t + 1]],
+                     c = mesh.positions[mesh.indices[3 * t + 2]];
+    const glm::dvec3 cross = glm::cross(b - a, c - a);
+    if (normal) *normal = cross;
+    return glm::length(cross) / 2;
+}
+
+// All triangles face +Z and together cover `expected_area` (so none is lost and none overlaps).
+void expect_planar_tiling(const Mesh& mesh, double expected_area) {
+    double total = 0;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        glm::dvec3 cross;
+        total += area(mesh, t, &cross);
+        EXPECT_GT(cross.z, 0.0) << "triangle " << t << " lost the counter-clockwise winding";
+        EXPECT_NEAR(cross.x, 0.0, 1e-9);
+        EXPECT_NEAR(cross.y, 0.0, 1e-9);
+    }
+    EXPECT_NEAR(total, expected_area, 1e-6);
+}
+
+TEST(Obj, QuadIsTwoCounterClockwiseTrianglesWithoutNormals) {
+    const Mesh mesh = load_obj(data("quad_no_normals.obj"));
+    EXPECT_EQ(mesh.positions.size(), 4u);
+    ASSERT_EQ(mesh.triangle_count(), 2u);
+    EXPECT_TRUE(mesh.normals.empty());
+    expect_planar_tiling(mesh, 1.0);
+    for (uint32_t i : mesh.indices) EXPECT_LT(i, mesh.positions.size());
+}
+
+TEST(Obj, ConvexPentagonKeepsAllThreeTriangles) {
+    // Shoelace area of the five corners in the file.
+    const double x[5] = {-0.409, -0.147, 0.395, 1.121, 1.524}, y[5] = {2.856, 2.306, 2.008, 2.148, 2.655};
+    double twice = 0;
+    for (int i = 0; i < 5; ++i) twice += x[i] * y[(i + 1) % 5] - x[(i + 1) % 5] * y[i];
+    const Mesh mesh = load_obj(data("convex_pentagon.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 3u);
+    expect_planar_tiling(mesh, twice / 2);
+}
+
+TEST(Obj, ConcaveHexagonIsTiledNotCovered) {
+    // An L of three unit squares, starting next to its reflex corner: a fan from there folds outside the L.
+    const Mesh mesh = load_obj(data("concave_hexagon.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 4u);
+    expect_planar_tiling(mesh, 3.0);
+}
+
+TEST(Obj, ConcaveQuadAvoidsTheTriangleHoldingItsReflexCorner) {
+    const Mesh mesh = load_obj(data("concave_quad.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+    expect_planar_tiling(mesh, 1.0);
+}
+
+TEST(Obj, NormalsAreLoadedPerPositionNormalPair) {
+    const Mesh mesh = load_obj(data("tetra_normals.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 4u);
+    EXPECT_EQ(mesh.positions.size(), 12u);  // 4 faces x 3 corners, each its own (position, normal) pair
+    ASSERT_EQ(mesh.normals.size(), 12u);
+    // Normals come in unit length, and each face's corners carry its outward face normal.
+    for (size_t t = 0; t < 4; ++t) {
+        const uint32_t* i = &mesh.indices[3 * t];
+        const glm::vec3 fn = face_normal(mesh.positions[i[0]], mesh.positions[i[1]], mesh.positions[i[2]]);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(glm::length(mesh.normals[i[k]]), 1.0f, 1e-6f);
+            EXPECT_LT(glm::length(mesh.normals[i[k]] - fn), 1e-6f) << "triangle " << t;
+        }
+    }
+}
+
+TEST(Obj, AnyCornerWithoutANormalLeavesNormalsEmpty) {
+    const Mesh mesh = load_obj(data("partial_normals.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+    EXPECT_EQ(mesh.positions.size(), 4u);  // keyed by position alone then
+    EXPECT_TRUE(mesh.normals.empty());
+}
+
+TEST(Obj, ZeroLengthNormalLeavesNormalsEmpty) {
+    const Mesh mesh = load_obj(data("zero_normal.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 1u);
+    EXPECT_TRUE(mesh.normals.empty());
+}
+
+TEST(Obj, ShapesAreMergedAndRelativeIndicesResolved) {
+    const Mesh mesh = load_obj(data("two_shapes.obj"));
+    ASSERT_EQ(mesh.triangle_count(), 2u);
+    EXPECT_TRUE(mesh.normals.empty());
+    const glm::vec3 second[3] = {{0, 0, 1}, {0, 1, 1}, {0, 0, 2}};
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(mesh.positions[mesh.indices[3 + k]], second[k]);
+    EXPECT_EQ(mesh.positions[mesh.indices[1]], glm::vec3(1, 0, 0));
+}
+
+TEST(Obj, MissingMaterialLibraryIsNoError) {
+    const Mesh mesh = load_obj(data("missing_material.obj"));
+    EXPECT_EQ(mesh.triangle_count(), 1u);
+}
+
+TEST(Obj, OutOfRangeIndicesNameFileAndLine) {
+    expect_error("bad_index.obj", "bad_index.obj:6: vertex index out of range in '5'");
+    expect_error("negative_overflow_index.obj", "negative_overflow_index.obj:4:");
+    expect_error("negative_overflow_index.obj", "'-4'");
+    expect_error("bad_normal_index.obj", "bad_normal_index.obj:5: normal index out of range");
+    // Line numbers count \r\n as one line end.
+    expect_error("crlf_bad_index.obj", "crlf_bad_index.obj:5:");
+}
+
+TEST(Obj, NonFiniteOrMalformedNumbersAreErrors) {
+    expect_error("nan_coord.obj", "nan_coord.obj:2:");
+    expect_error("nan_coord.obj", "not finite");
+    expect_error("inf_normal.obj", "inf_normal.obj:4: normal coordinate 'inf' is not finite");
+    expect_error("huge_coord.obj", "huge_coord.obj:2:");  // finite in double, infinite as a float
+    expect_error("huge_coord.obj", "too large for a float");
+    expect_error("word_coord.obj", "word_coord.obj:2:");
+    expect_error("word_coord.obj", "not a number");
+}
+
+TEST(Obj, ShortFacesAndEmptyFilesAreErrors) {
+    expect_error("two_vertex_face.obj", "two_vertex_face.obj:5: face needs at least 3 vertices, has 2");
+    expect_error("no_faces.obj", "no triangles");
+    expect_error("zero_index.obj", "line 4");  // tinyobjloader's own message
+}
+
+TEST(Obj, MissingFileOrDirectoryIsAnError) {
+    const fs::path missing = data("no_such_file.obj");
+    const std::string message = load_error(missing);
+    EXPECT_EQ(message.rfind(missing.string() + ":", 0), 0u) << message;
+    expect_contains(message, "no such file");
+
+    const std::string directory = load_error(data_dir());
+    EXPECT_EQ(directory.rfind(data_dir().string() + ":", 0), 0u) << directory;
+    expect_contains(directory, "directory");
+}
+
+TEST(Obj, UnreadableFileIsAnError) {
+    if (geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
+    const fs::path path = fs::temp_directory_path() / ("shadelab_unreadable_" + std::to_string(getpid()) + ".obj");
+    std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    fs::permissions(path, fs::perms::none);
+    const std::string message = load_error(path);
+    fs::remove(path);
+    EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
+    expect_contains(message, "cannot open");
+}
+
+TEST(Obj, MessageUsesThePathAsGiven) {
+    // A relative path stays relative in the message, so users see what they typed.
+    const fs::path relative = fs::path("some_folder") / "model.obj";
+    const std::string message = load_error(relative);
+    EXPECT_EQ(message.rfind(relative.string() + ": ", 0), 0u) << message;
+}
+
+} // namespace
+} // namespace shadelab
