@@ -19,6 +19,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(glslang CONFIG REQUIRED)  # after Threads, which its config needs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -45,6 +46,7 @@ add_library(shadelab_core STATIC
   src/gpu/pipelines.cpp
   src/gpu/scene_gpu.cpp
   src/gpu/frame.cpp
+  src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/render/renderer.cpp
   src/app/render_command.cpp)
@@ -52,7 +54,8 @@ target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_core
   PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE shadelab_shaders tinyobjloader::tinyobjloader PkgConfig::STB Threads::Threads)
+  PRIVATE shadelab_shaders tinyobjloader::tinyobjloader
+    glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads)
 shadelab_warnings(shadelab_core)
 
 add_executable(shadelab src/app/main.cpp)

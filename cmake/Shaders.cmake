@@ -60,6 +60,16 @@ std::span<const uint32_t> find_spirv(std::string_view name) {
 }
 } // namespace shadelab
 " @ONLY)
-  add_library(${target} STATIC ${table} ${headers})
+  # The sources too, so that shaders compiled at run time (user variants, hot reload) can include them.
+  file(GLOB glsl_sources CONFIGURE_DEPENDS ${ARG_INCLUDE_DIR}/*.glsl ${ARG_INCLUDE_DIR}/*.h
+       ${ARG_INCLUDE_DIR}/*.vert ${ARG_INCLUDE_DIR}/*.frag ${ARG_INCLUDE_DIR}/*.comp)
+  set(text_table ${out_dir}/glsl_text.cpp)
+  add_custom_command(
+    OUTPUT ${text_table}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${text_table} "-DFILES=${glsl_sources}" -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbedText.cmake
+    DEPENDS ${glsl_sources} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/EmbedText.cmake
+    COMMENT "embedding GLSL sources"
+    VERBATIM)
+  add_library(${target} STATIC ${table} ${text_table} ${headers})
   target_include_directories(${target} PRIVATE ${out_dir} ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endfunction()

@@ -1,0 +1,168 @@
+#include "gpu/frame.h"
+
+#include <array>
+
+namespace shadelab {
+
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids) {
+    RenderTarget t;
+    t.extent = extent;
+    try {
+        t.color = create_image(ctx, extent, kColorFormat,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        if (with_ids)
+            t.ids = create_image(ctx, extent, kIdFormat,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        t.depth = create_image(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+    } catch (...) {
+        destroy_target(ctx, t);
+        throw;
+    }
+    return t;
+}
+
+void destroy_target(const Context& ctx, RenderTarget& t) {
+    destroy_image(ctx, t.color);
+    destroy_image(ctx, t.ids);
+    destroy_image(ctx, t.depth);
+    t = RenderTarget{};
+}
+
+FrameQueries create_queries(const Context& ctx) {
+    FrameQueries q;
+    VkQueryPoolCreateInfo ts{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    ts.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    ts.queryCount = 2;
+    VK_CHECK(vkCreateQueryPool(ctx.device, &ts, nullptr, &q.timestamps));
+    if (ctx.has_statistics) {
+        VkQueryPoolCreateInfo st{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        st.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+        st.queryCount = 1;
+        st.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT |
+                                VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
+        VK_CHECK(vkCreateQueryPool(ctx.device, &st, nullptr, &q.statistics));
+    }
+    return q;
+}
+
+void destroy_queries(const Context& ctx, FrameQueries& q) {
+    if (q.timestamps) vkDestroyQueryPool(ctx.device, q.timestamps, nullptr);
+    if (q.statistics) vkDestroyQueryPool(ctx.device, q.statistics, nullptr);
+    q = FrameQueries{};
+}
+
+FrameResults read_queries(const Context& ctx, const FrameQueries& q) {
+    FrameResults r;
+    std::array<uint64_t, 2> ts{};
+    VK_CHECK(vkGetQueryPoolResults(ctx.device, q.timestamps, 0, 2, sizeof(ts), ts.data(), sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    r.gpu_ms = double(ts[1] - ts[0]) * double(ctx.properties.limits.timestampPeriod) * 1e-6;
+    if (q.statistics) {
+        std::array<uint64_t, 2> st{};  // in the order of the bits: vertex, then fragment
+        VK_CHECK(vkGetQueryPoolResults(ctx.device, q.statistics, 0, 1, sizeof(st), st.data(), sizeof(st),
+                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        r.vertex_invocations = st[0];
+        r.fragment_invocations = st[1];
+    }
+    return r;
+}
+
+void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
+                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries) {
+    vkCmdResetQueryPool(cmd, queries.timestamps, 0, 2);
+    if (queries.statistics) vkCmdResetQueryPool(cmd, queries.statistics, 0, 1);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries.timestamps, 0);
+
+    const bool with_ids = target.ids.image != VK_NULL_HANDLE;
+    // The previous contents are cleared, so the old layout is UNDEFINED every frame.
+    transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    if (with_ids)
+        transition_image(cmd, target.ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    transition_image(cmd, target.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+    std::array<VkRenderingAttachmentInfo, 2> colors{};
+    colors[0] = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    colors[0].imageView = target.color.view;
+    colors[0].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colors[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    colors[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colors[0].clearValue.color = {{background.r, background.g, background.b, 1.0f}};
+    colors[1] = colors[0];
+    colors[1].imageView = target.ids.view;
+    colors[1].clearValue.color = VkClearColorValue{};
+    colors[1].clearValue.color.uint32[0] = 0;  // object 0: background
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depth.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, target.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = with_ids ? 2 : 1;
+    rendering.pColorAttachments = colors.data();
+    rendering.pDepthAttachment = &depth;
+
+    if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
+    vkCmdBeginRendering(cmd, &rendering);
+    VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, target.extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
+    for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
+        const GpuMesh& m = scene.meshes[i];
+        if (m.count == 0) continue;
+        // A mirrored model matrix reverses the on-screen winding of outward faces.
+        vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
+        // The instance index is the object's index into the objects buffer.
+        if (m.indices.buffer) {
+            vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, i);
+        } else {
+            vkCmdDraw(cmd, m.count, 1, 0, i);
+        }
+    }
+    vkCmdEndRendering(cmd);
+    if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
+
+    transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    if (with_ids)
+        transition_image(cmd, target.ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries.timestamps, 1);
+}
+
+void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {target.extent.width, target.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, color.buffer, 1, &region);
+    if (ids && target.ids.image)
+        vkCmdCopyImageToBuffer(cmd, target.ids.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ids->buffer, 1, &region);
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+} // namespace shadelab

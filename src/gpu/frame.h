@@ -1,0 +1,49 @@
+// The offscreen render target and the recording of one frame into it: the one rendering path that
+// the headless renderer, the viewer and the comparison tool share.
+#pragma once
+#include <glm/glm.hpp>
+
+#include "gpu/pipelines.h"
+#include "gpu/resources.h"
+#include "gpu/scene_gpu.h"
+
+namespace shadelab {
+
+// Float colour (kColorFormat), depth, and optionally the primitive-ID attachment (kIdFormat).
+struct RenderTarget {
+    VkExtent2D extent{};
+    Image color;
+    Image ids;  // image == VK_NULL_HANDLE without IDs
+    Image depth;
+};
+
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids);
+void destroy_target(const Context& ctx, RenderTarget& target);
+
+// Two timestamps and one pipeline-statistics query (vertex and fragment shader invocations) per frame.
+struct FrameQueries {
+    VkQueryPool timestamps = VK_NULL_HANDLE;
+    VkQueryPool statistics = VK_NULL_HANDLE;  // VK_NULL_HANDLE where the device has no statistics queries
+};
+
+FrameQueries create_queries(const Context& ctx);
+void destroy_queries(const Context& ctx, FrameQueries& queries);
+
+struct FrameResults {
+    double gpu_ms = 0;
+    uint64_t vertex_invocations = 0;
+    uint64_t fragment_invocations = 0;
+};
+// Reads the queries of the frame last recorded; the frame must have finished.
+FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
+
+// Clears the target to `background`, draws every mesh of `scene` with `pipeline`, and leaves the colour
+// (and ID) image in TRANSFER_SRC_OPTIMAL, ready to be copied to a buffer or blitted to a swapchain.
+void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
+                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
+
+// Copies the colour image (and the ID image, if any) into host-visible buffers sized for them,
+// and makes the writes visible to the host. Call after record_frame in the same or a later submission.
+void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids);
+
+} // namespace shadelab

@@ -1,0 +1,155 @@
+#include "gpu/pipelines.h"
+
+#include <array>
+#include <string>
+
+#include "gpu/shaders.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+VkShaderModule create_module(const Context& ctx, const std::string& name, std::span<const uint32_t> words) {
+    if (words.empty()) words = find_spirv(name);
+    if (words.empty()) throw EnvironmentError("internal: no embedded shader " + name);
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = words.size_bytes();
+    info.pCode = words.data();
+    VkShaderModule module;
+    VK_CHECK(vkCreateShaderModule(ctx.device, &info, nullptr, &module));
+    return module;
+}
+
+// The shader file pair of a variant: Blinn-Phong is Phong with a specialisation constant.
+const char* stage_file(Shading s) {
+    switch (s) {
+    case Shading::Flat: return "flat";
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong:
+    case Shading::BlinnPhong: return "phong";
+    }
+    return "phong";
+}
+
+} // namespace
+
+PipelineLayout create_pipeline_layout(const Context& ctx) {
+    PipelineLayout out;
+    std::array<VkDescriptorSetLayoutBinding, 2> bindings{};
+    bindings[0] = {SHADELAB_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    bindings[1] = {SHADELAB_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    set_info.bindingCount = uint32_t(bindings.size());
+    set_info.pBindings = bindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &out.set_layout));
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = 1;
+    info.pSetLayouts = &out.set_layout;
+    VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &out.layout));
+    return out;
+}
+
+void destroy_pipeline_layout(const Context& ctx, PipelineLayout& layout) {
+    if (layout.layout) vkDestroyPipelineLayout(ctx.device, layout.layout, nullptr);
+    if (layout.set_layout) vkDestroyDescriptorSetLayout(ctx.device, layout.set_layout, nullptr);
+    layout = PipelineLayout{};
+}
+
+VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineKey& key, const ShaderCode& code) {
+    if (key.write_ids && !ctx.has_primitive_id)
+        throw EnvironmentError("this Vulkan device has no geometryShader feature, needed for primitive IDs");
+    const std::string base = stage_file(key.shading);
+    VkShaderModule vert = create_module(ctx, base + ".vert", code.vert);
+    VkShaderModule frag = VK_NULL_HANDLE;
+    try {
+        frag = create_module(ctx, base + ".frag" + (key.write_ids ? ":WRITE_ID" : ""), code.frag);
+    } catch (...) {
+        vkDestroyShaderModule(ctx.device, vert, nullptr);
+        throw;
+    }
+
+    struct Spec { int32_t light_count; int32_t terms; VkBool32 blinn; } spec{
+        key.light_count, int32_t(key.terms), key.shading == Shading::BlinnPhong ? VK_TRUE : VK_FALSE};
+    std::array<VkSpecializationMapEntry, 3> entries{{
+        {SHADELAB_SPEC_LIGHT_COUNT, offsetof(Spec, light_count), sizeof(int32_t)},
+        {SHADELAB_SPEC_TERMS, offsetof(Spec, terms), sizeof(int32_t)},
+        {SHADELAB_SPEC_BLINN, offsetof(Spec, blinn), sizeof(VkBool32)},
+    }};
+    VkSpecializationInfo spec_info{uint32_t(entries.size()), entries.data(), sizeof(spec), &spec};
+
+    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main", &spec_info};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main", &spec_info};
+
+    // Flat meshes are de-indexed and carry the triangle's centroid as a third attribute.
+    const bool flat = key.shading == Shading::Flat;
+    VkVertexInputBindingDescription binding{0, uint32_t((flat ? 9 : 6) * sizeof(float)), VK_VERTEX_INPUT_RATE_VERTEX};
+    std::array<VkVertexInputAttributeDescription, 3> attributes{{
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
+        {2, 0, VK_FORMAT_R32G32B32_SFLOAT, 6 * sizeof(float)},
+    }};
+    VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertex_input.vertexBindingDescriptionCount = 1;
+    vertex_input.pVertexBindingDescriptions = &binding;
+    vertex_input.vertexAttributeDescriptionCount = flat ? 3 : 2;
+    vertex_input.pVertexAttributeDescriptions = attributes.data();
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    std::array<VkPipelineColorBlendAttachmentState, 2> blend{};
+    // Identical states (no independentBlend needed); the ID format's missing B and A are ignored.
+    for (auto& b : blend) b.colorWriteMask = 0xF;
+    const uint32_t attachment_count = key.write_ids ? 2 : 1;
+    VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend_state.attachmentCount = attachment_count;
+    blend_state.pAttachments = blend.data();
+    std::array<VkDynamicState, 3> dynamic{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_FRONT_FACE};
+    VkPipelineDynamicStateCreateInfo dynamic_state{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic_state.dynamicStateCount = uint32_t(dynamic.size());
+    dynamic_state.pDynamicStates = dynamic.data();
+
+    std::array<VkFormat, 2> color_formats{kColorFormat, kIdFormat};
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = attachment_count;
+    rendering.pColorAttachmentFormats = color_formats.data();
+    rendering.depthAttachmentFormat = kDepthFormat;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.pNext = &rendering;
+    info.stageCount = uint32_t(stages.size());
+    info.pStages = stages.data();
+    info.pVertexInputState = &vertex_input;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend_state;
+    info.pDynamicState = &dynamic_state;
+    info.layout = layout.layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(ctx.device, vert, nullptr);
+    vkDestroyShaderModule(ctx.device, frag, nullptr);
+    VK_CHECK(r);
+    return pipeline;
+}
+
+} // namespace shadelab

@@ -1,0 +1,46 @@
+// Buffers, images and one-off command submission.
+#pragma once
+#include <functional>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.h"
+
+namespace shadelab {
+
+// A buffer in host-visible, coherent memory, mapped for its whole life: on lavapipe and unified-memory
+// GPUs that is the only kind of memory there is, so no staging copy is needed.
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    void* mapped = nullptr;
+    VkDeviceSize size = 0;
+};
+
+// Throws EnvironmentError if no host-visible memory fits. `size` must be > 0.
+Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
+// Creates a buffer holding a copy of `bytes`.
+Buffer create_buffer_with(const Context& ctx, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage);
+void destroy_buffer(const Context& ctx, Buffer& buffer);
+
+// A 2D image in device-local memory with one view of its whole extent.
+struct Image {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+};
+
+Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect);
+void destroy_image(const Context& ctx, Image& image);
+
+// Records `record` into a fresh command buffer, submits it and waits for it to finish.
+void immediate_submit(const Context& ctx, const std::function<void(VkCommandBuffer)>& record);
+
+// A layout transition of a whole colour or depth image, as one synchronization2 barrier.
+void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                      VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                      VkAccessFlags2 dst_access);
+
+} // namespace shadelab

@@ -1,0 +1,60 @@
+// A prepared scene in GPU memory: vertex and index buffers per object, the frame's uniform buffer,
+// the objects' storage buffer, and the descriptor set that binds them.
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gpu/pipelines.h"
+#include "gpu/resources.h"
+#include "render/prepare.h"
+
+namespace shadelab {
+
+// std140/std430 mirrors of scene.glsl's FrameData and ObjectData.
+struct LightData {
+    glm::vec4 position;  // w = 1: point light at xyz; w = 0: directional, xyz = -direction
+    glm::vec4 ambient, diffuse, specular;
+};
+struct FrameData {
+    glm::mat4 view_proj;
+    glm::vec4 eye;
+    LightData lights[SHADELAB_MAX_LIGHTS];
+};
+struct ObjectData {
+    glm::mat4 model;
+    glm::mat4 normal_matrix;
+    glm::vec4 ambient, diffuse;
+    glm::vec4 specular;  // rgb: ms, w: shininess
+};
+static_assert(sizeof(LightData) == 64 && sizeof(FrameData) == 80 + 64 * SHADELAB_MAX_LIGHTS && sizeof(ObjectData) == 176);
+
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;       // empty for flat meshes, which are drawn de-indexed
+    uint32_t count = 0;   // indices, or vertices when there are no indices
+    bool mirrored = false;
+};
+
+struct GpuScene {
+    Shading shading = Shading::Phong;  // flat meshes differ in layout, so the buffers are per variant
+    std::vector<GpuMesh> meshes;
+    Buffer frame;    // FrameData, persistently mapped
+    Buffer objects;  // ObjectData[], persistently mapped
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+// The lights as the shaders read them; shared with the oracle so that both see the same light vectors.
+LightData light_data(const Light& light);
+FrameData frame_data(const Scene& scene, double aspect);
+ObjectData object_data(const PreparedObject& object);
+
+// The flat variant's vertex stream: three vertices per triangle, each {position, face normal, centroid}.
+std::vector<float> flat_vertices(const Mesh& mesh);
+
+GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
+                      double aspect);
+void destroy_gpu_scene(const Context& ctx, GpuScene& scene);
+
+} // namespace shadelab

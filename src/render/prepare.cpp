@@ -1,0 +1,103 @@
+#include "render/prepare.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "mesh/normals.h"
+#include "mesh/obj.h"
+#include "mesh/primitives.h"
+
+namespace shadelab {
+namespace {
+
+Mesh build_mesh(const MeshSpec& spec) {
+    switch (spec.primitive) {
+    case Primitive::Sphere: return make_sphere(spec.segments, spec.rings);
+    case Primitive::Icosphere: return make_icosphere(spec.subdivisions);
+    case Primitive::Torus: return make_torus(spec.major, spec.minor, spec.segments, spec.rings);
+    case Primitive::Cube: return make_cube();
+    case Primitive::Plane: return make_plane(spec.subdivisions);
+    case Primitive::File: return load_obj(spec.file);
+    }
+    return {};
+}
+
+} // namespace
+
+glm::dmat4 model_matrix(const Object& o) {
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), o.translate);
+    m = glm::rotate(m, glm::radians(o.rotate.z), glm::dvec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(o.rotate.y), glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(o.rotate.x), glm::dvec3(1, 0, 0));
+    return glm::scale(m, o.scale);
+}
+
+glm::dmat3 normal_matrix(const glm::dmat4& model) {
+    return glm::transpose(glm::inverse(glm::dmat3(model)));
+}
+
+glm::dmat4 view_matrix(const Camera& c) {
+    return glm::lookAt(c.eye, c.target, c.up);
+}
+
+glm::dmat4 projection_matrix(const Camera& c, double aspect) {
+    glm::dmat4 p = glm::perspective(glm::radians(c.fov_y), aspect, c.near, c.far);
+    p[1][1] = -p[1][1];  // Vulkan's framebuffer Y points down
+    return p;
+}
+
+PreparedScene prepare_scene(const Scene& scene) {
+    PreparedScene out;
+    out.scene = scene;
+    for (const Object& o : scene.objects) {
+        PreparedObject p;
+        p.mesh = build_mesh(o.mesh);
+        // A file without normals gets the default averaging; otherwise the scene's choice.
+        if (o.normals != NormalMode::Mesh)
+            compute_vertex_normals(p.mesh, o.normals, o.crease_angle);
+        else if (p.mesh.normals.empty())
+            compute_vertex_normals(p.mesh, NormalMode::Angle, o.crease_angle);
+        p.model = model_matrix(o);
+        p.normal_matrix = normal_matrix(p.model);
+        p.mirrored = glm::determinant(glm::dmat3(p.model)) < 0.0;
+        p.material = o.material;
+        out.objects.push_back(std::move(p));
+    }
+    return out;
+}
+
+} // namespace shadelab
+
+namespace shadelab {
+
+PreparedScene prepare_obj(const std::filesystem::path& obj) {
+    Scene scene;
+    scene.lights.push_back(Light{});
+    Object object;
+    object.mesh.primitive = Primitive::File;
+    object.mesh.file = obj;
+    scene.objects.push_back(object);
+    PreparedScene prepared = prepare_scene(scene);
+
+    // Bounding sphere: the box's centre and the farthest vertex from it.
+    const Mesh& mesh = prepared.objects[0].mesh;
+    glm::dvec3 lo(mesh.positions[0]), hi(mesh.positions[0]);
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const glm::dvec3 center = 0.5 * (lo + hi);
+    double radius = 0;
+    for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - center));
+    if (radius <= 0) radius = 1;
+
+    Camera& cam = prepared.scene.camera;
+    const double distance = radius / std::sin(glm::radians(cam.fov_y) / 2.0) * 1.05;
+    cam.target = center;
+    cam.eye = center + glm::dvec3(0, 0, distance);
+    cam.near = std::max(distance - 2.0 * radius, distance * 1e-3);
+    cam.far = distance + 2.0 * radius;
+    prepared.scene.lights[0].position = cam.eye + glm::dvec3(radius, radius, 0);
+    return prepared;
+}
+
+} // namespace shadelab

@@ -1,0 +1,48 @@
+// Turns a scene description into what both renderers (the GPU and the CPU oracle) draw: meshes with
+// normals, and the model, normal, view and projection matrices, all computed once in double precision.
+#pragma once
+#include <filesystem>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/mesh.h"
+#include "scene/scene.h"
+
+namespace shadelab {
+
+struct PreparedObject {
+    Mesh mesh;                // object space, normals filled in
+    glm::dmat4 model{1.0};
+    glm::dmat3 normal_matrix{1.0};  // inverse transpose of the model's upper 3x3
+    bool mirrored = false;    // det < 0: counter-clockwise triangles appear clockwise on screen
+    Material material;
+};
+
+struct PreparedScene {
+    Scene scene;
+    std::vector<PreparedObject> objects;
+};
+
+// Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file.
+PreparedScene prepare_scene(const Scene& scene);
+
+// M = T * Rz * Ry * Rx * S, rotations in degrees.
+glm::dmat4 model_matrix(const Object& object);
+// The inverse transpose of the upper 3x3: it keeps normals perpendicular to transformed tangents.
+glm::dmat3 normal_matrix(const glm::dmat4& model);
+// glm::lookAt.
+glm::dmat4 view_matrix(const Camera& camera);
+// glm::perspective with depth 0..1 and Y flipped, so that image row 0 is the top and world +Y is up.
+glm::dmat4 projection_matrix(const Camera& camera, double aspect);
+
+} // namespace shadelab
+
+namespace shadelab {
+
+// An OBJ file as a scene: the default light and material, the camera fitted to the mesh's bounding
+// sphere (looking down -Z at its centre, filling the vertical field of view), the light above and
+// to the right of the camera.
+PreparedScene prepare_obj(const std::filesystem::path& obj);
+
+} // namespace shadelab

@@ -1,0 +1,118 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "util/error.h"
+
+namespace shadelab {
+
+Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
+    const uint32_t limit = ctx.properties.limits.maxImageDimension2D;
+    if (options.width == 0 || options.height == 0 || options.width > limit || options.height > limit)
+        throw InputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                         ": each side must be between 1 and " + std::to_string(limit) + " on this device");
+    if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
+        throw InputError("at most " + std::to_string(SHADELAB_MAX_LIGHTS) + " lights are supported");
+
+    Renderer r;
+    r.ctx = &ctx;
+    r.scene = std::move(scene);
+    r.options = options;
+    try {
+        r.layout = create_pipeline_layout(ctx);
+        PipelineKey key{options.shading, int(r.scene.scene.lights.size()), options.terms, options.write_ids};
+        r.pipeline = create_pipeline(ctx, r.layout, key);
+        const double aspect = double(options.width) / double(options.height);
+        r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
+        r.target = create_target(ctx, {options.width, options.height}, options.write_ids);
+        r.queries = create_queries(ctx);
+        const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
+        r.color_readback = create_buffer(ctx, pixels * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = ctx.command_pool;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &r.cmd));
+        VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VK_CHECK(vkCreateFence(ctx.device, &fence, nullptr, &r.fence));
+    } catch (...) {
+        destroy_renderer(r);
+        throw;
+    }
+    return r;
+}
+
+void destroy_renderer(Renderer& r) {
+    if (!r.ctx) return;
+    const Context& ctx = *r.ctx;
+    vkDeviceWaitIdle(ctx.device);
+    if (r.fence) vkDestroyFence(ctx.device, r.fence, nullptr);
+    if (r.cmd) vkFreeCommandBuffers(ctx.device, ctx.command_pool, 1, &r.cmd);
+    destroy_buffer(ctx, r.color_readback);
+    destroy_buffer(ctx, r.id_readback);
+    destroy_queries(ctx, r.queries);
+    destroy_target(ctx, r.target);
+    destroy_gpu_scene(ctx, r.gpu);
+    if (r.pipeline) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
+    destroy_pipeline_layout(ctx, r.layout);
+    r = Renderer{};
+}
+
+FrameTimes render_frames(Renderer& r, int frames) {
+    const Context& ctx = *r.ctx;
+    FrameTimes times;
+    const glm::vec3 background(r.scene.scene.background);
+    for (int f = 0; f < frames; ++f) {
+        auto start = std::chrono::steady_clock::now();
+        VK_CHECK(vkResetCommandBuffer(r.cmd, 0));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        VK_CHECK(vkBeginCommandBuffer(r.cmd, &begin));
+        record_frame(r.cmd, r.target, r.gpu, r.layout, r.pipeline, background, r.queries);
+        VK_CHECK(vkEndCommandBuffer(r.cmd));
+        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmd_info.commandBuffer = r.cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmd_info;
+        VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &submit, r.fence));
+        VK_CHECK(vkWaitForFences(ctx.device, 1, &r.fence, VK_TRUE, UINT64_MAX));
+        VK_CHECK(vkResetFences(ctx.device, 1, &r.fence));
+        auto end = std::chrono::steady_clock::now();
+        FrameResults q = read_queries(ctx, r.queries);
+        times.wall_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        times.gpu_ms.push_back(q.gpu_ms);
+        times.vertex_invocations = q.vertex_invocations;
+        times.fragment_invocations = q.fragment_invocations;
+    }
+    return times;
+}
+
+Readback read_back(Renderer& r) {
+    const Context& ctx = *r.ctx;
+    immediate_submit(ctx, [&](VkCommandBuffer cmd) {
+        record_readback(cmd, r.target, r.color_readback, r.options.write_ids ? &r.id_readback : nullptr);
+    });
+    Readback out;
+    out.color = ImageF(int(r.options.width), int(r.options.height));
+    std::memcpy(out.color.pixels.data(), r.color_readback.mapped, out.color.pixels.size() * sizeof(glm::vec4));
+    if (r.options.write_ids) {
+        out.ids.resize(out.color.pixels.size());
+        std::memcpy(out.ids.data(), r.id_readback.mapped, out.ids.size() * sizeof(glm::uvec2));
+    }
+    return out;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+} // namespace shadelab

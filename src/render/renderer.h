@@ -1,0 +1,58 @@
+// A prepared scene on the GPU with its pipeline and target: render frames, time them, read them back.
+#pragma once
+#include <vector>
+
+#include "gpu/frame.h"
+#include "image/image.h"
+#include "render/prepare.h"
+
+namespace shadelab {
+
+struct RenderOptions {
+    uint32_t width = 512;
+    uint32_t height = 512;
+    Shading shading = Shading::Phong;
+    uint32_t terms = SHADELAB_TERM_ALL;
+    bool write_ids = false;  // also render the (object + 1, primitive) attachment, for the oracle
+};
+
+struct Renderer {
+    Context* ctx = nullptr;
+    PreparedScene scene;
+    RenderOptions options;
+    PipelineLayout layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    GpuScene gpu;
+    RenderTarget target;
+    FrameQueries queries;
+    Buffer color_readback;
+    Buffer id_readback;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+};
+
+// Per-frame figures; the vectors hold one entry per timed frame.
+struct FrameTimes {
+    std::vector<double> wall_ms;  // CPU: recording, submission and the wait for the fence
+    std::vector<double> gpu_ms;   // timestamp queries, top to bottom of the frame
+    uint64_t vertex_invocations = 0;
+    uint64_t fragment_invocations = 0;
+};
+
+struct Readback {
+    ImageF color;                   // linear float, straight from the render target
+    std::vector<glm::uvec2> ids;    // per pixel (object + 1, primitive); empty without write_ids
+};
+
+// Checks the size against the device's limits (InputError) and builds everything (EnvironmentError).
+Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options);
+void destroy_renderer(Renderer& renderer);
+
+// Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one.
+FrameTimes render_frames(Renderer& renderer, int frames);
+// Copies the last frame back to the host.
+Readback read_back(Renderer& renderer);
+
+double median(std::vector<double> values);
+
+} // namespace shadelab

@@ -1,0 +1,70 @@
+#include "shading/lighting.h"
+
+#include <cmath>
+
+namespace shadelab {
+
+ShadeLight shade_light(const Light& light) {
+    ShadeLight s;
+    s.position = light.type == LightType::Point ? glm::dvec4(light.position, 1.0) : glm::dvec4(-light.direction, 0.0);
+    s.la = light.ambient;
+    s.ld = light.diffuse;
+    s.ls = light.specular;
+    return s;
+}
+
+std::vector<ShadeLight> shade_lights(const std::vector<Light>& lights) {
+    std::vector<ShadeLight> out;
+    for (const Light& l : lights) out.push_back(shade_light(l));
+    return out;
+}
+
+glm::dvec3 safe_normalize(const glm::dvec3& v) {
+    double len2 = glm::dot(v, v);
+    return len2 > 0.0 ? v / std::sqrt(len2) : glm::dvec3(0.0);
+}
+
+double specular_power(double x, double n) {
+    return x > 0.0 ? std::pow(x, n) : 0.0;
+}
+
+glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P) {
+    return safe_normalize(glm::dvec3(light.position) - P * light.position.w);
+}
+
+glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                      const Material& material, bool blinn, uint32_t terms) {
+    const glm::dvec3 ma = material.ambient;
+    const glm::dvec3 md = material.diffuse;
+    const glm::dvec3 ms = material.specular;
+    const double n = material.shininess;
+    const glm::dvec3 V = safe_normalize(eye - P);
+    glm::dvec3 I(0.0);
+    for (const ShadeLight& light : lights) {
+        const glm::dvec3 la = light.la;
+        const glm::dvec3 ld = light.ld;
+        const glm::dvec3 ls = light.ls;
+        const glm::dvec3 L = light_vector(light, P);
+        const double NdotL = glm::dot(N, L);
+        if (terms & SHADELAB_TERM_AMBIENT)
+            I += la * ma;
+        if (NdotL > 0.0) {
+            if (terms & SHADELAB_TERM_DIFFUSE)
+                I += ld * md * NdotL;
+            if (terms & SHADELAB_TERM_SPECULAR) {
+                double base;
+                if (blinn) {
+                    const glm::dvec3 H = safe_normalize(L + V);
+                    base = glm::dot(N, H);
+                } else {
+                    const glm::dvec3 R = 2.0 * NdotL * N - L;
+                    base = glm::dot(V, R);
+                }
+                I += ls * ms * specular_power(base, n);
+            }
+        }
+    }
+    return I;
+}
+
+} // namespace shadelab

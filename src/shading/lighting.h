@@ -1,0 +1,35 @@
+// The Phong illumination model in double precision: the CPU oracle's copy of shaders/lighting.glsl,
+// written term for term with the same names (la, ld, ls, ma, md, ms, n).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+#include "shared.h"
+
+namespace shadelab {
+
+// A light as the shaders see it: position.w = 1 for a point light at position.xyz,
+// 0 for a directional light with position.xyz = -direction.
+struct ShadeLight {
+    glm::dvec4 position;
+    glm::dvec3 la, ld, ls;
+};
+
+ShadeLight shade_light(const Light& light);
+std::vector<ShadeLight> shade_lights(const std::vector<Light>& lights);
+
+// A zero vector stays zero (GLSL's normalize would be undefined).
+glm::dvec3 safe_normalize(const glm::dvec3& v);
+// max(x, 0)^n, 0 for x <= 0 (GLSL's pow is undefined for x < 0 and 0^0).
+double specular_power(double x, double n);
+// L: the unit vector from P to the light.
+glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P);
+
+// The unclamped sum over lights at P with unit normal N, seen from `eye`. terms: SHADELAB_TERM_* bits.
+glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                      const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL);
+
+} // namespace shadelab
