@@ -1,0 +1,37 @@
+// shadelab: subcommands, and the mapping of errors to exit codes (0 ok, 1 environment, 2 bad input).
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "app/render_command.h"
+#include "util/error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
+    app.require_subcommand(1);
+    shadelab::RenderArgs render;
+    shadelab::add_render_command(app, render);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 2;
+    }
+    try {
+        if (app.got_subcommand("render")) return shadelab::run_render(render);
+    } catch (const shadelab::InputError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 2;
+    } catch (const shadelab::EnvironmentError& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab: internal error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

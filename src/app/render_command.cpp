@@ -1,0 +1,121 @@
+#include "app/render_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "render/renderer.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+
+namespace shadelab {
+
+void add_render_command(CLI::App& app, RenderArgs& a) {
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to a PNG");
+    cmd->add_option("scene", a.scene, "Scene file (.json) or mesh (.obj); default: the built-in sphere scene");
+    cmd->add_option("--shading", a.shading, "flat | gouraud | phong | blinn-phong (default: the scene's)");
+    cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
+    cmd->add_option("--output,-o", a.output, "PNG file to write")->capture_default_str();
+    cmd->add_option("--encoding", a.encoding, "linear: round(255*I); srgb: encoded for display")
+        ->check(CLI::IsMember({"linear", "srgb"}))
+        ->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Frames to render; with more than one, the first is an untimed warm-up")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    cmd->add_flag("--stats", a.stats, "Print timing, invocation and NaN statistics as one JSON object");
+    cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name (default: first discrete GPU, else any)");
+}
+
+void parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
+    static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, form)) throw InputError("--size " + text + ": expected WxH, for example 512x512");
+    width = uint32_t(std::stoul(m[1]));
+    height = uint32_t(std::stoul(m[2]));
+    if (width == 0 || height == 0) throw InputError("--size " + text + ": width and height must be at least 1");
+}
+
+namespace {
+
+bool validation_from_env() {
+    const char* v = std::getenv("SHADELAB_VALIDATION");
+    return v && std::string(v) != "0" && std::string(v) != "";
+}
+
+PreparedScene load_prepared(const std::string& path) {
+    if (path.empty()) return prepare_scene(default_scene());
+    std::filesystem::path p(path);
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj") return prepare_obj(p);
+    return prepare_scene(load_scene(p));
+}
+
+} // namespace
+
+int run_render(const RenderArgs& a) {
+    RenderOptions options;
+    parse_size(a.size, options.width, options.height);
+    PreparedScene scene = load_prepared(a.scene);
+    options.shading = scene.scene.shading;
+    if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
+        throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+    const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
+
+    size_t triangles = 0;
+    for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
+
+    Context ctx = create_context({a.device, validation_from_env(), {}, {}});
+    nlohmann::json stats;
+    int64_t nan_pixels = 0;
+    try {
+        Renderer renderer = create_renderer(ctx, std::move(scene), options);
+        try {
+            FrameTimes times = render_frames(renderer, a.frames);
+            Readback image = read_back(renderer);
+            nan_pixels = count_nonfinite(image.color);
+            write_png(a.output, image.color, encoding);
+            // With more than one frame the first carries the shader JIT: report it apart.
+            const double first_ms = times.wall_ms.front();
+            if (times.wall_ms.size() > 1) {
+                times.wall_ms.erase(times.wall_ms.begin());
+                times.gpu_ms.erase(times.gpu_ms.begin());
+            }
+            stats = {{"device", ctx.properties.deviceName},
+                     {"width", options.width},
+                     {"height", options.height},
+                     {"shading", to_string(options.shading)},
+                     {"lights", renderer.scene.scene.lights.size()},
+                     {"triangles", triangles},
+                     {"frames", a.frames},
+                     {"timed_frames", times.wall_ms.size()},
+                     {"first_frame_ms", first_ms},
+                     {"wall_ms_median", median(times.wall_ms)},
+                     {"gpu_ms_median", median(times.gpu_ms)},
+                     {"vertex_invocations", times.vertex_invocations},
+                     {"fragment_invocations", times.fragment_invocations},
+                     {"nan_pixels", nan_pixels},
+                     {"encoding", a.encoding},
+                     {"output", a.output}};
+        } catch (...) {
+            destroy_renderer(renderer);
+            throw;
+        }
+        destroy_renderer(renderer);
+    } catch (...) {
+        destroy_context(ctx);
+        throw;
+    }
+    destroy_context(ctx);
+
+    if (a.stats) std::printf("%s\n", stats.dump(2).c_str());
+    if (int n = validation_message_count(); n > 0) {
+        std::fprintf(stderr, "shadelab: %d validation messages\n", n);
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace shadelab
