@@ -1,0 +1,44 @@
+// 8-bit encodings of linear intensities, and non-finite pixel counts.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "image/image.h"
+
+namespace shadelab {
+namespace {
+
+TEST(Image, LinearEncodingIsRound255I) {
+    EXPECT_EQ(encode_channel(0.5f, Encoding::Linear), 128);  // 127.5 rounds up
+    EXPECT_EQ(encode_channel(0.8f, Encoding::Linear), 204);
+    EXPECT_EQ(encode_channel(0.2f, Encoding::Linear), 51);
+    EXPECT_EQ(encode_channel(1.7f, Encoding::Linear), 255);
+    EXPECT_EQ(encode_channel(-0.2f, Encoding::Linear), 0);
+    EXPECT_EQ(encode_channel(std::numeric_limits<float>::quiet_NaN(), Encoding::Linear), 0);
+}
+
+TEST(Image, SrgbEncodingFollowsTheStandardCurve) {
+    EXPECT_EQ(encode_channel(0.0f, Encoding::Srgb), 0);
+    EXPECT_EQ(encode_channel(1.0f, Encoding::Srgb), 255);
+    EXPECT_EQ(encode_channel(0.5f, Encoding::Srgb), 188);  // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
+    EXPECT_EQ(encode_channel(0.002f, Encoding::Srgb), 7);  // linear segment: 12.92 * 0.002 * 255 = 6.59
+}
+
+TEST(Image, CountsNonFinitePixels) {
+    ImageF img(3, 2, glm::vec4(0.5f));
+    EXPECT_EQ(count_nonfinite(img), 0);
+    img.at(1, 0).g = std::numeric_limits<float>::quiet_NaN();
+    img.at(2, 1).a = std::numeric_limits<float>::infinity();
+    EXPECT_EQ(count_nonfinite(img), 2);
+}
+
+TEST(Image, RowZeroIsTheTop) {
+    ImageF img(2, 2);
+    img.at(1, 0) = glm::vec4(1, 0, 0, 1);
+    std::vector<uint8_t> bytes = encode_rgba8(img, Encoding::Linear);
+    EXPECT_EQ(bytes[4], 255);  // pixel (1, 0) is the second pixel of the first row
+}
+
+} // namespace
+} // namespace shadelab

@@ -1,0 +1,257 @@
+// Readback tests: each scene is rendered on the Vulkan device and every pixel is checked against the
+// double-precision CPU oracle: coverage against an independent pixel-centre rasteriser, colour within
+// 2/255 on 100% of covered pixels, and the background exactly.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test_env.h"
+#include "render/renderer.h"
+#include "scene/scene_json.h"
+#include "shading/oracle.h"
+
+namespace shadelab {
+namespace {
+
+using test::GpuTest;
+
+constexpr int kWidth = 160;   // not square, so that an aspect-ratio mistake shows
+constexpr int kHeight = 120;
+constexpr double kTolerance = 2.0 / 255.0;
+// lavapipe snaps vertices to 1/256 pixel: a centre this close to an edge may fall either way.
+constexpr double kEdgeMarginPx = 1.0 / 64.0;
+
+Scene scene_from(const std::string& json) {
+    return parse_scene(json, "test.json", test::data_dir());
+}
+
+Readback render(const PreparedScene& scene, Shading shading, uint32_t terms = SHADELAB_TERM_ALL, int w = kWidth, int h = kHeight) {
+    RenderOptions options;
+    options.width = uint32_t(w);
+    options.height = uint32_t(h);
+    options.shading = shading;
+    options.terms = terms;
+    options.write_ids = true;
+    Renderer r = create_renderer(test::gpu(), scene, options);
+    render_frames(r, 1);
+    Readback out = read_back(r);
+    destroy_renderer(r);
+    return out;
+}
+
+ImageF heat_map(const ImageF& a, const ImageF& b) {
+    ImageF out(a.width, a.height, glm::vec4(0, 0, 0, 1));
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        float d = glm::length(glm::vec3(a.pixels[i] - b.pixels[i]));
+        out.pixels[i] = glm::vec4(std::min(1.0f, d * 20.0f), std::min(1.0f, d * 2.0f), 0, 1);
+    }
+    return out;
+}
+
+// Renders `scene` with `shading` and compares it with the oracle; returns the number of pixels checked.
+size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene, Shading shading) {
+    Readback gpu = render(scene, shading);
+    const Visibility vis = oracle_visibility(scene, kWidth, kHeight, kEdgeMarginPx);
+    const ImageF oracle = oracle_image(scene, shading, SHADELAB_TERM_ALL, kWidth, kHeight, gpu.ids);
+    const glm::dmat4 vp = view_projection(scene.scene, kWidth, kHeight);
+    const glm::vec4 background(glm::vec3(scene.scene.background), 1.0f);
+
+    size_t covered = 0, colour_failures = 0, coverage_failures = 0;
+    double worst = 0;
+    int worst_x = -1, worst_y = -1;
+    std::ostringstream first_coverage;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            const size_t i = size_t(y) * kWidth + x;
+            const glm::uvec2 id = gpu.ids[i];
+            if (id.x == 0) {
+                // Background: exactly the clear colour, and no triangle surely covers the centre.
+                const bool bad = gpu.color.pixels[i] != background || vis.ids[i].x != 0;
+                if (bad && coverage_failures++ == 0) first_coverage << "background at (" << x << "," << y << ")";
+                continue;
+            }
+            ++covered;
+            // The triangle the GPU names must contain the centre and be the nearest front face.
+            const auto hit = pixel_hit(scene, vp, kWidth, kHeight, x, y, id.x - 1, id.y);
+            const bool contains = hit && hit->front &&
+                                  std::min({hit->edge_px.x, hit->edge_px.y, hit->edge_px.z}) >= -kEdgeMarginPx;
+            const bool nearest = hit && hit->depth <= vis.depth[i] + 1e-5;
+            if ((!contains || !nearest || !vis.maybe[i]) && coverage_failures++ == 0)
+                first_coverage << "triangle " << id.y << " of object " << id.x - 1 << " at (" << x << "," << y << ")"
+                               << (contains ? "" : " does not contain the centre") << (nearest ? "" : " is not the nearest");
+            const glm::vec4 d = glm::abs(gpu.color.pixels[i] - oracle.pixels[i]);
+            const double diff = std::max({d.r, d.g, d.b});
+            if (!(diff <= kTolerance)) ++colour_failures;  // written so that NaN fails
+            if (!(diff <= worst)) {
+                worst = std::isnan(diff) ? INFINITY : diff;
+                worst_x = x;
+                worst_y = y;
+            }
+        }
+
+    EXPECT_GT(covered, size_t(kWidth * kHeight / 50)) << name << ": the object should be on screen";
+    EXPECT_EQ(coverage_failures, 0u) << name << ": coverage disagrees with the CPU rasteriser; first: " << first_coverage.str();
+    EXPECT_EQ(colour_failures, 0u) << name << ": " << colour_failures << " of " << covered << " pixels differ by more than 2/255;"
+                                   << " largest " << worst * 255.0 << "/255 at (" << worst_x << "," << worst_y << ")";
+    if (colour_failures || coverage_failures) {
+        const std::string base = test::output_dir() + "/" + name;
+        write_png(base + "-rendered.png", gpu.color, Encoding::Linear);
+        write_png(base + "-oracle.png", oracle, Encoding::Linear);
+        write_png(base + "-diff.png", heat_map(gpu.color, oracle), Encoding::Linear);
+        std::fprintf(stderr, "wrote %s-{rendered,oracle,diff}.png\n", base.c_str());
+    }
+    return covered;
+}
+
+const Shading kAllShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
+
+struct OracleCase {
+    const char* name;
+    const char* json;
+};
+
+// Each scene is drawn in all four variants.
+const OracleCase kOracleScenes[] = {
+    {"sphere", R"({"camera": {"eye": [0.3, 0.4, 3]}})"},
+    {"cube", R"({"camera": {"eye": [2.5, 2, 3.5]}, "objects": [{"mesh": {"primitive": "cube"}, "rotate": [10, 20, 0],
+        "material": {"shininess": 20}}]})"},
+    {"torus", R"({"camera": {"eye": [0, 2, 3]}, "lights": [{"position": [1, 3, 2]}],
+        "objects": [{"mesh": {"primitive": "torus", "segments": 40, "rings": 20}, "rotate": [20, 0, 0]}]})"},
+    {"ellipsoid", R"({"camera": {"eye": [0, 0, 5]}, "objects": [{"mesh": {"primitive": "sphere", "segments": 48, "rings": 24},
+        "scale": [2, 1, 0.5], "rotate": [30, 40, 10], "material": {"shininess": 80}}]})"},
+    {"two_lights", R"({"lights": [{"type": "point", "position": [2, 2, 2], "ambient": [0.05, 0.05, 0.05]},
+        {"type": "directional", "direction": [1, -0.5, -1], "ambient": [0.05, 0, 0], "diffuse": [0.3, 0.4, 0.5], "specular": [0.5, 0.5, 0.5]}],
+        "objects": [{"mesh": {"primitive": "icosphere", "subdivisions": 2}, "material": {"shininess": 30}}]})"},
+    {"shiny256", R"({"objects": [{"mesh": {"primitive": "sphere", "segments": 40, "rings": 20},
+        "material": {"shininess": 256}}]})"},
+    {"mirrored", R"({"camera": {"eye": [1, 1, 3]}, "objects": [{"mesh": {"primitive": "torus"}, "scale": [-1, 1, 1],
+        "rotate": [50, 0, 0]}]})"},
+    {"plane_and_sphere", R"({"camera": {"eye": [0, 2.5, 3.5]}, "lights": [{"position": [0.5, 2, 0.5]}],
+        "objects": [{"mesh": {"primitive": "plane", "subdivisions": 4}, "scale": 2, "translate": [0, -1, 0]},
+                    {"mesh": {"primitive": "sphere"}, "scale": 0.6, "material": {"diffuse": [0.2, 0.4, 1]}}]})"},
+    {"obj_no_normals", R"({"camera": {"eye": [1.5, 1.2, 2.5]}, "objects": [{"mesh": {"file": "icosahedron.obj"}}]})"},
+};
+
+class OracleTest : public GpuTest, public ::testing::WithParamInterface<std::tuple<OracleCase, Shading>> {};
+
+TEST_P(OracleTest, EveryPixelMatchesTheOracle) {
+    const auto& [c, shading] = GetParam();
+    PreparedScene scene = prepare_scene(scene_from(c.json));
+    expect_matches_oracle(std::string(c.name) + "-" + to_string(shading), scene, shading);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, OracleTest, ::testing::Combine(::testing::ValuesIn(kOracleScenes), ::testing::ValuesIn(kAllShadings)),
+                         [](const auto& info) {
+                             std::string s = std::string(std::get<0>(info.param).name) + "_" + to_string(std::get<1>(info.param));
+                             std::replace(s.begin(), s.end(), '-', '_');
+                             return s;
+                         });
+
+// The seed's worked example: ambient only, so every covered pixel is la * ma.
+class WorkedExample : public GpuTest, public ::testing::WithParamInterface<Shading> {};
+
+TEST_P(WorkedExample, MaterialUnderWhiteAndRedLight) {
+    struct { glm::dvec3 light; glm::vec3 expected; uint8_t bytes[3]; } cases[] = {
+        {{1, 1, 1}, {0.5f, 0.8f, 0.2f}, {128, 204, 51}},
+        {{1, 0, 0}, {0.5f, 0.0f, 0.0f}, {128, 0, 0}},
+    };
+    // Flat, Phong and Blinn-Phong compute la * ma in the fragment's own float arithmetic: exact.
+    // Gouraud interpolates three equal vertex colours, and lavapipe's float interpolation is off by
+    // up to 1.6e-6 (measured): below 0.5 that flips the rounding tie 255 * 0.5 = 127.5 to 127.
+    const bool interpolated = GetParam() == Shading::Gouraud;
+    const float value_slack = interpolated ? 1e-5f : 0.0f;
+    const int byte_slack = interpolated ? 1 : 0;
+    for (const auto& c : cases) {
+        Scene s = default_scene();
+        s.lights[0].ambient = c.light;
+        s.lights[0].diffuse = glm::dvec3(0);
+        s.lights[0].specular = glm::dvec3(0);
+        s.objects[0].material.ambient = {0.5, 0.8, 0.2};
+        Readback img = render(prepare_scene(s), GetParam());
+        std::vector<uint8_t> bytes = encode_rgba8(img.color, Encoding::Linear);
+        size_t covered = 0, wrong_value = 0, wrong_byte = 0;
+        float worst = 0;
+        for (size_t i = 0; i < img.ids.size(); ++i) {
+            if (img.ids[i].x == 0) continue;
+            ++covered;
+            const glm::vec3 d = glm::abs(glm::vec3(img.color.pixels[i]) - c.expected);
+            worst = std::max({worst, d.r, d.g, d.b});
+            if (!(std::max({d.r, d.g, d.b}) <= value_slack)) ++wrong_value;
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(int(bytes[4 * i + k]) - int(c.bytes[k])) > byte_slack) ++wrong_byte;
+        }
+        EXPECT_GT(covered, 1000u);
+        EXPECT_EQ(wrong_value, 0u) << "largest difference " << worst << ", light (" << c.light.r << "," << c.light.g << "," << c.light.b << ")";
+        EXPECT_EQ(wrong_byte, 0u) << "light (" << c.light.r << "," << c.light.g << "," << c.light.b << ")";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, WorkedExample, ::testing::ValuesIn(kAllShadings),
+                         [](const auto& info) { std::string s = to_string(info.param); std::replace(s.begin(), s.end(), '-', '_'); return s; });
+
+TEST_F(GpuTest, FlatShadingGivesOneColourPerTriangle) {
+    PreparedScene scene = prepare_scene(scene_from(R"({"objects": [{"mesh": {"primitive": "sphere", "segments": 12, "rings": 6}}]})"));
+    Readback img = render(scene, Shading::Flat);
+    std::map<std::pair<uint32_t, uint32_t>, glm::vec4> colour_of;
+    size_t triangles_seen = 0, mismatches = 0;
+    for (size_t i = 0; i < img.ids.size(); ++i) {
+        if (img.ids[i].x == 0) continue;
+        auto [it, inserted] = colour_of.try_emplace({img.ids[i].x, img.ids[i].y}, img.color.pixels[i]);
+        if (inserted) ++triangles_seen;
+        else if (it->second != img.color.pixels[i]) ++mismatches;
+    }
+    EXPECT_GT(triangles_seen, 30u);
+    EXPECT_EQ(mismatches, 0u);
+    // and the colours differ between triangles: it is faceted, not uniform
+    std::set<std::tuple<float, float, float>> distinct;
+    for (const auto& [key, c] : colour_of) distinct.insert({c.r, c.g, c.b});
+    EXPECT_GT(distinct.size(), triangles_seen / 3);
+}
+
+TEST_F(GpuTest, MirroredObjectShowsOutwardFrontFaces) {
+    // A sphere is symmetric under x -> -x, so mirroring it must change nothing visible, and
+    // lit points must face the light (a flipped normal would leave the lit side dark).
+    PreparedScene plain = prepare_scene(scene_from(R"({})"));
+    PreparedScene mirrored = prepare_scene(scene_from(R"({"objects": [{"scale": [-1, 1, 1]}]})"));
+    ASSERT_TRUE(mirrored.objects[0].mirrored);
+    Readback a = render(plain, Shading::Phong), b = render(mirrored, Shading::Phong);
+    double worst = 0;
+    size_t covered_a = 0, covered_b = 0;
+    for (size_t i = 0; i < a.ids.size(); ++i) {
+        covered_a += a.ids[i].x != 0;
+        covered_b += b.ids[i].x != 0;
+        const glm::vec4 d = glm::abs(a.color.pixels[i] - b.color.pixels[i]);
+        worst = std::max<double>(worst, std::max({d.r, d.g, d.b}));
+    }
+    EXPECT_EQ(covered_a, covered_b);
+    EXPECT_LE(worst, kTolerance);
+}
+
+TEST_F(GpuTest, EmptySceneIsBackgroundOnly) {
+    PreparedScene scene = prepare_scene(scene_from(R"({"background": [0.2, 0.3, 0.4], "objects": [], "lights": []})"));
+    Readback img = render(scene, Shading::Phong);
+    for (size_t i = 0; i < img.ids.size(); ++i) {
+        ASSERT_EQ(img.ids[i].x, 0u);
+        ASSERT_EQ(img.color.pixels[i], glm::vec4(0.2f, 0.3f, 0.4f, 1.0f));
+    }
+}
+
+TEST_F(GpuTest, NoLightsGivesBlack) {
+    PreparedScene scene = prepare_scene(scene_from(R"({"lights": []})"));
+    Readback img = render(scene, Shading::Gouraud);
+    size_t covered = 0;
+    for (size_t i = 0; i < img.ids.size(); ++i) {
+        if (img.ids[i].x == 0) continue;
+        ++covered;
+        ASSERT_EQ(img.color.pixels[i], glm::vec4(0, 0, 0, 1));
+    }
+    EXPECT_GT(covered, 1000u);
+}
+
+} // namespace
+} // namespace shadelab
