@@ -24,7 +24,7 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     try {
         r.layout = create_pipeline_layout(ctx);
         PipelineKey key{options.shading, int(r.scene.scene.lights.size()), options.terms, options.write_ids};
-        r.pipeline = create_pipeline(ctx, r.layout, key);
+        r.pipeline = create_pipeline(ctx, r.layout, key, ShaderCode{options.vert_spirv, options.frag_spirv});
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
         r.target = create_target(ctx, {options.width, options.height}, options.write_ids);
@@ -61,6 +61,15 @@ void destroy_renderer(Renderer& r) {
     if (r.pipeline) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
     destroy_pipeline_layout(ctx, r.layout);
     r = Renderer{};
+}
+
+void update_uniforms(Renderer& r) {
+    const FrameData frame = frame_data(r.scene.scene, double(r.options.width) / double(r.options.height));
+    std::memcpy(r.gpu.frame.mapped, &frame, sizeof(frame));
+    for (size_t i = 0; i < r.scene.objects.size(); ++i) {
+        const ObjectData object = object_data(r.scene.objects[i]);
+        std::memcpy(static_cast<ObjectData*>(r.gpu.objects.mapped) + i, &object, sizeof(object));
+    }
 }
 
 FrameTimes render_frames(Renderer& r, int frames) {

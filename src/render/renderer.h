@@ -14,6 +14,8 @@ struct RenderOptions {
     Shading shading = Shading::Phong;
     uint32_t terms = SHADELAB_TERM_ALL;
     bool write_ids = false;  // also render the (object + 1, primitive) attachment, for the oracle
+    std::vector<uint32_t> vert_spirv;  // run-time compiled replacements for the variant's shaders
+    std::vector<uint32_t> frag_spirv;  // (gpu/glsl_compiler.h); empty keeps the embedded ones
 };
 
 struct Renderer {
@@ -47,6 +49,10 @@ struct Readback {
 // Checks the size against the device's limits (InputError) and builds everything (EnvironmentError).
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options);
 void destroy_renderer(Renderer& renderer);
+
+// Writes renderer.scene's camera, lights and materials to the GPU again, after they changed
+// (aspect from the options' size). Meshes, the light count and the variant stay as they are.
+void update_uniforms(Renderer& renderer);
 
 // Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one.
 FrameTimes render_frames(Renderer& renderer, int frames);
