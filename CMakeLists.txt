@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SHADELAB_TESTS "Build the test suite" ON)
+option(SHADELAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
@@ -32,12 +33,19 @@ shadelab_add_shaders(shadelab_shaders
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
     phong.vert phong.frag phong.frag:WRITE_ID)
 
-add_library(shadelab_core STATIC
+# What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
+add_library(shadelab_input STATIC
   src/scene/scene.cpp
   src/scene/scene_json.cpp
   src/mesh/primitives.cpp
   src/mesh/normals.cpp
-  src/mesh/obj.cpp
+  src/mesh/obj.cpp)
+target_include_directories(shadelab_input PUBLIC src)
+target_compile_definitions(shadelab_input PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader)
+shadelab_warnings(shadelab_input)
+
+add_library(shadelab_core STATIC
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/image/image.cpp
@@ -51,17 +59,22 @@ add_library(shadelab_core STATIC
   src/render/renderer.cpp
   src/app/render_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_core
-  PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE shadelab_shaders tinyobjloader::tinyobjloader
+  PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
+  PRIVATE shadelab_shaders
     glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads)
 shadelab_warnings(shadelab_core)
+# glslang is built without RTTI, so UBSan's vptr check (in the asan preset) cannot see its types.
+set_source_files_properties(src/gpu/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 
 add_executable(shadelab src/app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
+
+if(SHADELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SHADELAB_TESTS)
   enable_testing()

@@ -8,6 +8,11 @@ set(SHADELAB_TEST_ENV
   "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime"
   "SHADELAB_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data"
   "SHADELAB_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
+# Under the asan preset the CLI tests check memory errors but not leaks: with the validation layer
+# loaded, LeakSanitizer reports 112 bytes from inside the layer that its fast unwinder cannot attribute
+# (and full unwinding deadlocks with the layer's threads). The GPU test binary says the same through
+# __asan_default_options; the CPU-only unit tests keep leak checking.
+list(APPEND SHADELAB_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
@@ -21,12 +26,16 @@ add_executable(shadelab_unit_tests
   test_image.cpp
   test_glsl.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
-gtest_discover_tests(shadelab_unit_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS unit)
+# CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
+# arrive: the test binaries set their own environment instead (gpu_test_env.cpp), and find their data
+# beside their sources.
+gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
 add_executable(shadelab_gpu_tests test_readback.cpp gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
-gtest_discover_tests(shadelab_gpu_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS gpu)
+gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu)
 
 # The command line: exit codes, messages, the PNG written.
 include(cli_tests.cmake)
+include(bad_input_tests.cmake)

@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 namespace shadelab::test {
 namespace {
@@ -31,7 +34,20 @@ std::string data_dir() {
 
 } // namespace shadelab::test
 
+// The leak check is off in this binary only: see tests/CMakeLists.txt (the validation layer's own leak).
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+
 int main(int argc, char** argv) {
+    // The suite's rules hold however the binary is started: lavapipe on at most 2 raster threads, and a
+    // private runtime folder so that the loader does not warn.
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    if (!threads || std::atoi(threads) > 2 || std::atoi(threads) < 0) setenv("LP_NUM_THREADS", "2", 1);
+    if (!std::getenv("XDG_RUNTIME_DIR")) {
+        const std::string dir = (std::filesystem::temp_directory_path() / ("shadelab-xdg-" + std::to_string(getuid()))).string();
+        std::filesystem::create_directories(dir);
+        std::filesystem::permissions(dir, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
+        setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+    }
     ::testing::InitGoogleTest(&argc, argv);
     int result = RUN_ALL_TESTS();
     if (shadelab::test::g_context) {

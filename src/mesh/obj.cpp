@@ -50,6 +50,11 @@ std::string one_line(const std::string& text) {
     return out.empty() ? "cannot be parsed" : out;
 }
 
+// Bounds, so that a hostile file is refused at once instead of being read into gigabytes of memory:
+// a million-triangle OBJ is about 60 MiB, and no real OBJ statement is anywhere near 64 KiB long.
+constexpr std::streamoff kMaxFileBytes = std::streamoff(512) << 20;
+constexpr size_t kMaxLineBytes = 64u << 10;
+
 std::string read_file(const fs::path& path, const std::string& name) {
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
@@ -61,6 +66,7 @@ std::string read_file(const fs::path& path, const std::string& name) {
     if (!in) fail(name, std::string("cannot open: ") + std::strerror(errno));
     const std::streamoff size = in.tellg();
     if (size < 0) fail(name, "cannot be read");
+    if (size > kMaxFileBytes) fail(name, "too large: " + std::to_string(size >> 20) + " MiB, at most 512 MiB");
     std::string text(static_cast<size_t>(size), '\0');
     in.seekg(0);
     if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) fail(name, "cannot be read");
@@ -79,8 +85,8 @@ void for_each_line(std::string_view text, Fn fn) {
     while (!text.empty()) {
         const size_t end = std::min(text.find_first_of("\r\n"), text.size());
         std::string_view line = text.substr(0, end);
-        line = line.substr(0, line.find('\0'));
         ++number;
+        line = line.substr(0, line.find('\0'));
         fn(number, line);
         size_t next = end;
         if (next < text.size()) {
@@ -114,13 +120,15 @@ void check_coordinates(const std::string& name, size_t line, std::string_view re
         const std::string_view word = next_word(rest);
         const auto bad = [&](const std::string& why) { fail(at_line(name, line), std::string(what) + why); };
         if (word.empty()) bad(" needs 3 coordinates, has " + std::to_string(i));
-        const std::string text(word);  // short, so kept in the string itself: no allocation
+        const std::string text(word);
+        // Echo at most 32 characters of it, so that the message stays a short line.
+        const std::string shown = text.size() > 32 ? text.substr(0, 32) + "..." : text;
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
-        if (end != text.c_str() + text.size()) bad(" coordinate '" + text + "' is not a number");
-        if (!std::isfinite(value)) bad(" coordinate '" + text + "' is not finite");
+        if (end != text.c_str() + text.size()) bad(" coordinate '" + shown + "' is not a number");
+        if (!std::isfinite(value)) bad(" coordinate '" + shown + "' is not finite");
         if (std::fabs(value) > std::numeric_limits<float>::max()) {
-            bad(" coordinate '" + text + "' is too large for a float (not finite)");
+            bad(" coordinate '" + shown + "' is too large for a float (not finite)");
         }
     }
 }
@@ -144,6 +152,7 @@ std::string written_corner(const FaceLine& face, size_t k) {
 std::vector<FaceLine> scan(const std::string& name, const std::string& text) {
     std::vector<FaceLine> faces;
     for_each_line(text, [&](size_t number, std::string_view line) {
+        if (line.size() > kMaxLineBytes) fail(at_line(name, number), "line longer than 64 KiB: not an OBJ file?");
         while (!line.empty() && is_blank(line.front())) line.remove_prefix(1);
         if (line.size() >= 2 && line[0] == 'v' && is_blank(line[1])) {
             check_coordinates(name, number, line.substr(2), "vertex");
@@ -209,7 +218,11 @@ void triangulate(const std::vector<glm::dvec3>& p, std::vector<uint32_t>& out) {
 
 Mesh load_obj(const fs::path& path) {
     const std::string name = path.string();
-    const std::string text = read_file(path, name);
+    return parse_obj(read_file(path, name), name);
+}
+
+Mesh parse_obj(const std::string& text, const std::string& name) {
+    if (text.size() > size_t(kMaxFileBytes)) fail(name, "too large: at most 512 MiB");
     const std::vector<FaceLine> face_lines = scan(name, text);
 
     // No material reader: materials are not used here, so a missing .mtl file is no error.

@@ -1,6 +1,7 @@
 // Reads Wavefront OBJ files with tinyobjloader.
 #pragma once
 #include <filesystem>
+#include <string>
 
 #include "mesh/mesh.h"
 
@@ -12,5 +13,8 @@ namespace shadelab {
 // Throws InputError("FILE:LINE: what is wrong", or "FILE: ...") for a missing or malformed file:
 // indices out of range, faces of fewer than 3 vertices, non-finite coordinates, no triangles.
 Mesh load_obj(const std::filesystem::path& path);
+
+// The same for OBJ text already in memory, named `name` in messages (what the fuzzer drives).
+Mesh parse_obj(const std::string& text, const std::string& name);
 
 } // namespace shadelab
