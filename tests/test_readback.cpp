@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu_test_env.h"
+#include "oracle_check.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "shading/oracle.h"
@@ -20,93 +21,12 @@ namespace {
 
 using test::GpuTest;
 
-constexpr int kWidth = 160;   // not square, so that an aspect-ratio mistake shows
-constexpr int kHeight = 120;
-constexpr double kTolerance = 2.0 / 255.0;
-// lavapipe snaps vertices to 1/256 pixel: a centre this close to an edge may fall either way.
-constexpr double kEdgeMarginPx = 1.0 / 64.0;
-
-Scene scene_from(const std::string& json) {
-    return parse_scene(json, "test.json", test::data_dir());
-}
-
-Readback render(const PreparedScene& scene, Shading shading, uint32_t terms = SHADELAB_TERM_ALL, int w = kWidth, int h = kHeight) {
-    RenderOptions options;
-    options.width = uint32_t(w);
-    options.height = uint32_t(h);
-    options.shading = shading;
-    options.terms = terms;
-    options.write_ids = true;
-    Renderer r = create_renderer(test::gpu(), scene, options);
-    render_frames(r, 1);
-    Readback out = read_back(r);
-    destroy_renderer(r);
-    return out;
-}
-
-ImageF heat_map(const ImageF& a, const ImageF& b) {
-    ImageF out(a.width, a.height, glm::vec4(0, 0, 0, 1));
-    for (size_t i = 0; i < a.pixels.size(); ++i) {
-        float d = glm::length(glm::vec3(a.pixels[i] - b.pixels[i]));
-        out.pixels[i] = glm::vec4(std::min(1.0f, d * 20.0f), std::min(1.0f, d * 2.0f), 0, 1);
-    }
-    return out;
-}
-
-// Renders `scene` with `shading` and compares it with the oracle; returns the number of pixels checked.
-size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene, Shading shading) {
-    Readback gpu = render(scene, shading);
-    const Visibility vis = oracle_visibility(scene, kWidth, kHeight, kEdgeMarginPx);
-    const ImageF oracle = oracle_image(scene, shading, SHADELAB_TERM_ALL, kWidth, kHeight, gpu.ids);
-    const glm::dmat4 vp = view_projection(scene.scene, kWidth, kHeight);
-    const glm::vec4 background(glm::vec3(scene.scene.background), 1.0f);
-
-    size_t covered = 0, colour_failures = 0, coverage_failures = 0;
-    double worst = 0;
-    int worst_x = -1, worst_y = -1;
-    std::ostringstream first_coverage;
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) {
-            const size_t i = size_t(y) * kWidth + x;
-            const glm::uvec2 id = gpu.ids[i];
-            if (id.x == 0) {
-                // Background: exactly the clear colour, and no triangle surely covers the centre.
-                const bool bad = gpu.color.pixels[i] != background || vis.ids[i].x != 0;
-                if (bad && coverage_failures++ == 0) first_coverage << "background at (" << x << "," << y << ")";
-                continue;
-            }
-            ++covered;
-            // The triangle the GPU names must contain the centre and be the nearest front face.
-            const auto hit = pixel_hit(scene, vp, kWidth, kHeight, x, y, id.x - 1, id.y);
-            const bool contains = hit && hit->front &&
-                                  std::min({hit->edge_px.x, hit->edge_px.y, hit->edge_px.z}) >= -kEdgeMarginPx;
-            const bool nearest = hit && hit->depth <= vis.depth[i] + 1e-5;
-            if ((!contains || !nearest || !vis.maybe[i]) && coverage_failures++ == 0)
-                first_coverage << "triangle " << id.y << " of object " << id.x - 1 << " at (" << x << "," << y << ")"
-                               << (contains ? "" : " does not contain the centre") << (nearest ? "" : " is not the nearest");
-            const glm::vec4 d = glm::abs(gpu.color.pixels[i] - oracle.pixels[i]);
-            const double diff = std::max({d.r, d.g, d.b});
-            if (!(diff <= kTolerance)) ++colour_failures;  // written so that NaN fails
-            if (!(diff <= worst)) {
-                worst = std::isnan(diff) ? INFINITY : diff;
-                worst_x = x;
-                worst_y = y;
-            }
-        }
-
-    EXPECT_GT(covered, size_t(kWidth * kHeight / 50)) << name << ": the object should be on screen";
-    EXPECT_EQ(coverage_failures, 0u) << name << ": coverage disagrees with the CPU rasteriser; first: " << first_coverage.str();
-    EXPECT_EQ(colour_failures, 0u) << name << ": " << colour_failures << " of " << covered << " pixels differ by more than 2/255;"
-                                   << " largest " << worst * 255.0 << "/255 at (" << worst_x << "," << worst_y << ")";
-    if (colour_failures || coverage_failures) {
-        const std::string base = test::output_dir() + "/" + name;
-        write_png(base + "-rendered.png", gpu.color, Encoding::Linear);
-        write_png(base + "-oracle.png", oracle, Encoding::Linear);
-        write_png(base + "-diff.png", heat_map(gpu.color, oracle), Encoding::Linear);
-        std::fprintf(stderr, "wrote %s-{rendered,oracle,diff}.png\n", base.c_str());
-    }
-    return covered;
-}
+using test::kHeight;
+using test::kTolerance;
+using test::kWidth;
+using test::render;
+using test::scene_from;
+using test::expect_matches_oracle;
 
 const Shading kAllShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
 

@@ -1,0 +1,34 @@
+// Rendering with primitive IDs and checking every pixel against the CPU oracle: coverage against an
+// independent pixel-centre rasteriser, colour within a stated tolerance, the background exactly.
+#pragma once
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gpu_test_env.h"
+#include "render/renderer.h"
+
+namespace shadelab::test {
+
+inline constexpr int kWidth = 160;  // not square, so that an aspect-ratio mistake shows
+inline constexpr int kHeight = 120;
+inline constexpr double kTolerance = 2.0 / 255.0;
+// lavapipe snaps vertices to 1/256 pixel: a centre this close to an edge may fall either way.
+inline constexpr double kEdgeMarginPx = 1.0 / 64.0;
+
+// A scene from JSON text; relative mesh paths resolve against tests/data.
+Scene scene_from(const std::string& json);
+
+// One frame at w x h with the ID attachment, read back.
+Readback render(const PreparedScene& scene, Shading shading, uint32_t terms = SHADELAB_TERM_ALL, int w = kWidth,
+                int h = kHeight);
+
+// Difference heat map: red saturates at 0.05, green at 0.5.
+ImageF heat_map(const ImageF& a, const ImageF& b);
+
+// Renders at kWidth x kHeight and checks every pixel with EXPECT_*; on failure writes NAME-rendered,
+// NAME-oracle and NAME-diff PNGs. Returns the number of covered pixels.
+size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene, Shading shading,
+                             double tolerance = kTolerance, size_t min_covered = kWidth * kHeight / 50);
+
+} // namespace shadelab::test
