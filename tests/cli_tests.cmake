@@ -25,3 +25,6 @@ cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
 cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7" render --device 7)
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
+
+add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
+set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)

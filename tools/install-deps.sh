@@ -7,7 +7,7 @@ packages="
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-  libgtest-dev
+  libgtest-dev clang libclang-rt-14-dev
 "
 missing=""
 for p in $packages; do
