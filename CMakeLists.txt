@@ -41,6 +41,7 @@ add_library(shadelab_core STATIC
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/image/image.cpp
+  src/image/metrics.cpp
   src/gpu/context.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
