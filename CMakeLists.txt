@@ -30,7 +30,8 @@ shadelab_add_shaders(shadelab_shaders
   MODULES
     flat.vert flat.frag flat.frag:WRITE_ID
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
-    phong.vert phong.frag phong.frag:WRITE_ID)
+    phong.vert phong.frag phong.frag:WRITE_ID
+    reference.vert reference.frag reference.frag:WRITE_ID)
 
 add_library(shadelab_core STATIC
   src/scene/scene.cpp
@@ -50,7 +51,8 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/render/renderer.cpp
-  src/app/render_command.cpp)
+  src/app/render_command.cpp
+  src/compare/reference.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_core

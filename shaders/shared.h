@@ -19,4 +19,10 @@
 #define SHADELAB_BINDING_FRAME 0
 #define SHADELAB_BINDING_OBJECTS 1
 
+// Implicit surfaces of the analytic reference (shaders/reference.*, src/compare/reference.h).
+#define SHADELAB_SHAPE_SPHERE 0
+#define SHADELAB_SHAPE_TORUS 1
+#define SHADELAB_SHAPE_CUBE 2
+#define SHADELAB_SHAPE_PLANE 3
+
 #endif
