@@ -52,9 +52,15 @@ add_library(shadelab_core STATIC
   src/render/prepare.cpp
   src/render/renderer.cpp
   src/app/render_command.cpp
-  src/compare/reference.cpp)
+  src/compare/reference.cpp
+  src/compare/scenes.cpp
+  src/compare/sweep.cpp
+  src/compare/results.cpp
+  src/app/compare_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+# Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
+set_source_files_properties(src/app/compare_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE shadelab_shaders tinyobjloader::tinyobjloader

@@ -8,6 +8,7 @@ packages="
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libgtest-dev
+  python3-matplotlib
 "
 missing=""
 for p in $packages; do

@@ -1,0 +1,281 @@
+#include "app/compare_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "app/render_command.h"
+#include "compare/results.h"
+#include "gpu/glsl_compiler.h"
+#include "util/error.h"
+
+#ifndef SHADELAB_SOURCE_DIR
+#define SHADELAB_SOURCE_DIR "."
+#endif
+
+namespace shadelab {
+
+void add_compare_command(CLI::App& app, CompareArgs& a) {
+    CLI::App* cmd = app.add_subcommand("compare", "Sweep shading variants and tessellations against a reference");
+    cmd->add_option("scenes", a.scenes, "Scene files (.json) or meshes (.obj); default: the built-in set");
+    cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
+    cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels (default 8,16,32,64,128,256)");
+    cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
+    cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--sweep-light", a.sweep_light, "Light-arc steps for the stability sweep (0: none)")->check(CLI::Range(0, 100000))->capture_default_str();
+    cmd->add_option("--variant", a.variants, "A user GLSL fragment shader to add to the sweep (repeatable)");
+    cmd->add_option("--shard", a.shard, "i/n: run every n-th configuration, starting at i (0-based)");
+    cmd->add_option("--merge", a.merge, "Join the results of these shard folders into --out")->expected(1, -1);
+    cmd->add_flag("--quiet", a.quiet, "No progress bar");
+    cmd->add_flag("--no-charts", a.no_charts, "Skip the charts and the HTML report");
+    cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::vector<Variant> parse_variants(const CompareArgs& a) {
+    std::vector<Variant> out;
+    for (const std::string& name : split(a.shading)) {
+        Variant v;
+        if (!parse_shading(name, v.shading)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        v.name = name;
+        out.push_back(v);
+    }
+    for (const std::string& file : a.variants) {
+        std::ifstream in(file);
+        if (!in) throw InputError(file + ": cannot read file");
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+        Variant v;
+        v.name = std::filesystem::path(file).stem().string();
+        v.shading = Shading::Phong;  // phong.vert's inputs: world position, unit normal, object index
+        for (bool ids : {false, true}) {
+            GlslResult r = compile_glsl(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
+                                        ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
+            if (!r.ok()) throw InputError(r.error);
+            (ids ? v.frag_ids : v.frag) = std::move(r.spirv);
+        }
+        out.push_back(v);
+    }
+    if (out.empty()) throw InputError("--shading: no variants to sweep");
+    return out;
+}
+
+std::vector<int> parse_levels(const std::string& text) {
+    if (text.empty()) return geometric_levels(8, 256, 6);
+    std::vector<int> out;
+    for (const std::string& item : split(text)) {
+        char* end = nullptr;
+        const long v = std::strtol(item.c_str(), &end, 10);
+        if (*end != 0 || v < 3 || v > 4096) throw InputError("--tessellations " + item + ": expected integers from 3 to 4096");
+        out.push_back(int(v));
+    }
+    return out;
+}
+
+void parse_shard(const std::string& text, int& index, int& count) {
+    index = 0, count = 1;
+    if (text.empty()) return;
+    if (std::sscanf(text.c_str(), "%d/%d", &index, &count) != 2 || count < 1 || index < 0 || index >= count)
+        throw InputError("--shard " + text + ": expected i/n with 0 <= i < n");
+}
+
+void progress(bool quiet, size_t done, size_t total, const std::string& label) {
+    if (quiet) return;
+    const int width = 30;
+    const int filled = total ? int(width * done / total) : width;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(size_t(filled), '#').c_str(),
+                 std::string(size_t(width - filled), '.').c_str(), done, total, label.c_str());
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+}
+
+// Draws the charts and the report with Debian's matplotlib; a missing Python or matplotlib is one line.
+void draw_charts(const std::filesystem::path& out) {
+    std::filesystem::path script = SHADELAB_SOURCE_DIR "/tools/charts.py";
+    if (const char* env = std::getenv("SHADELAB_CHARTS")) script = env;
+    if (!std::filesystem::exists(script)) {
+        std::fprintf(stderr, "shadelab: charts skipped: %s not found (set SHADELAB_CHARTS)\n", script.c_str());
+        return;
+    }
+    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "shadelab: charts incomplete (see the line above)\n");
+}
+
+void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, const std::vector<Row>& rows, bool charts) {
+    write_csv(out / "results.csv", rows);
+    std::ofstream json(out / "results.json");
+    json << doc.dump(1) << "\n";
+    if (!json) throw EnvironmentError((out / "results.json").string() + ": cannot write file");
+    if (charts) draw_charts(out);
+}
+
+void print_recommendation(const std::vector<Recommendation>& recs, double target) {
+    std::printf("cheapest configuration with RMSE <= %g:\n", target);
+    for (const Recommendation& r : recs) {
+        if (r.row)
+            std::printf("  %-16s %s at tessellation %d (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(),
+                        r.row->shading.c_str(), r.row->tessellation, r.row->error.rmse, r.row->wall_ms,
+                        (unsigned long long)r.row->triangles);
+        else
+            std::printf("  %-16s none of the swept configurations meets the target\n", r.scene.c_str());
+    }
+}
+
+std::string image_name(const std::string& scene, const std::string& what) { return "images/" + scene + "-" + what + ".png"; }
+
+int run_merge(const CompareArgs& a) {
+    const std::filesystem::path out(a.out);
+    std::filesystem::create_directories(out / "images");
+    std::vector<Row> rows;
+    nlohmann::json doc, all_rows = nlohmann::json::array();
+    for (const std::string& dir : a.merge) {
+        const std::filesystem::path file = std::filesystem::path(dir) / "results.json";
+        std::ifstream in(file);
+        if (!in) throw InputError(file.string() + ": cannot read file");
+        nlohmann::json shard;
+        try {
+            shard = nlohmann::json::parse(in);
+        } catch (const nlohmann::json::exception& e) {
+            throw InputError(file.string() + ": " + e.what());
+        }
+        if (doc.is_null()) doc = shard;
+        if (shard.contains("stability") && !shard["stability"].empty()) doc["stability"] = shard["stability"];
+        for (const nlohmann::json& j : shard.at("rows")) {
+            rows.push_back(row_from_json(j, file.string()));
+            all_rows.push_back(j);
+        }
+        if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
+            std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
+                                  std::filesystem::copy_options::update_existing | std::filesystem::copy_options::recursive);
+    }
+    const auto recs = recommend(rows, a.target_error);
+    doc["rows"] = all_rows;
+    doc["recommendation"] = recommendation_json(recs, a.target_error);
+    doc["shard"] = "merged from " + std::to_string(a.merge.size());
+    write_outputs(out, doc, rows, !a.no_charts);
+    print_recommendation(recs, a.target_error);
+    return 0;
+}
+
+} // namespace
+
+int run_compare(const CompareArgs& a) {
+    if (!a.merge.empty()) return run_merge(a);
+    SweepSettings settings;
+    parse_size(a.size, settings.width, settings.height);
+    settings.frames = a.frames;
+    const std::vector<Variant> variants = parse_variants(a);
+    const std::vector<int> levels = parse_levels(a.tessellations);
+    settings.finest_level = *std::max_element(levels.begin(), levels.end());
+    int shard = 0, shards = 1;
+    parse_shard(a.shard, shard, shards);
+    const std::filesystem::path out(a.out);
+    std::filesystem::create_directories(out / "images");
+    std::vector<SweepScene> scenes;
+    if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
+    for (const std::string& s : a.scenes) scenes.push_back(load_sweep_scene(s));
+
+    // Every configuration in a fixed order, so that shards agree on who runs what.
+    struct Config { size_t scene, variant; int level; };
+    std::vector<Config> configs;
+    for (size_t s = 0; s < scenes.size(); ++s)
+        for (size_t v = 0; v < variants.size(); ++v)
+            for (int level : levels) configs.push_back({s, v, level});
+    std::vector<Config> mine;
+    for (size_t c = 0; c < configs.size(); ++c)
+        if (int(c % size_t(shards)) == shard) mine.push_back(configs[c]);
+    const bool stability = a.sweep_light > 0 && shard == 0;
+
+    const char* validation = std::getenv("SHADELAB_VALIDATION");
+    Context ctx = create_context({a.device, validation && std::string(validation) != "0" && *validation, {}, {}});
+    std::vector<Row> rows;
+    nlohmann::json row_docs = nlohmann::json::array(), stability_doc = nlohmann::json::array(), references = nlohmann::json::object();
+    try {
+        std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
+        const size_t total = mine.size() + (stability ? 1 : 0);
+        size_t done = 0;
+        for (const Config& c : mine) {
+            const SweepScene& scene = scenes[c.scene];
+            const Variant& variant = variants[c.variant];
+            const std::string label = scene.name + " " + variant.name + " t" + std::to_string(c.level);
+            progress(a.quiet, done, total, label);
+            const std::string model = variant.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
+            auto it = cache.find({c.scene, model});
+            if (it == cache.end()) {
+                it = cache.emplace(std::pair{c.scene, model}, make_reference(ctx, scene, variant, settings)).first;
+                write_png(out / image_name(scene.name, "reference-" + model), it->second.shot.color, Encoding::Linear);
+                references[scene.name] = {{"kind", it->second.kind}, {"purpose", scene.purpose}};
+            }
+            Shot shot;
+            Row row = measure(ctx, scene, variant, c.level, it->second, settings, shot);
+            const std::string stem = variant.name + "-t" + std::to_string(c.level);
+            write_png(out / image_name(scene.name, stem), shot.color, Encoding::Linear);
+            write_png(out / image_name(scene.name, stem + "-heat"),
+                      heat_map(shot.color, shot.coverage, it->second.shot.color, it->second.shot.coverage), Encoding::Linear);
+            nlohmann::json j = row_json(row);
+            j["image"] = image_name(scene.name, stem);
+            j["heat_image"] = image_name(scene.name, stem + "-heat");
+            j["reference_image"] = image_name(scene.name, "reference-" + model);
+            row_docs.push_back(j);
+            rows.push_back(std::move(row));
+            ++done;
+        }
+        if (stability) {
+            // The scene where popping shows: the built-in highlight sphere, else the first one given.
+            const SweepScene& scene = scenes.front();
+            // Coarse, but not so coarse that no variant has a highlight left: the first level >= 16.
+            int level = *std::max_element(levels.begin(), levels.end());
+            for (int l : levels)
+                if (l >= 16) level = std::min(level, l);
+            progress(a.quiet, done, total, "light arc " + scene.name + " t" + std::to_string(level));
+            for (const StabilitySeries& s : light_sweep(ctx, scene, variants, level, a.sweep_light, 120.0, settings)) {
+                nlohmann::json j = stability_json(s);
+                j["scene"] = scene.name;
+                j["tessellation"] = level;
+                stability_doc.push_back(j);
+            }
+            ++done;
+        }
+        progress(a.quiet, done, total, "done");
+    } catch (...) {
+        destroy_context(ctx);
+        throw;
+    }
+    const std::string device = ctx.properties.deviceName;
+    destroy_context(ctx);
+
+    const auto recs = recommend(rows, a.target_error);
+    nlohmann::json doc = {{"device", device},
+                          {"width", settings.width},
+                          {"height", settings.height},
+                          {"frames", settings.frames},
+                          {"tessellations", levels},
+                          {"shard", std::to_string(shard) + "/" + std::to_string(shards)},
+                          {"references", references},
+                          {"rows", row_docs},
+                          {"stability", stability_doc},
+                          {"recommendation", recommendation_json(recs, a.target_error)}};
+    write_outputs(out, doc, rows, !a.no_charts);
+    print_recommendation(recs, a.target_error);
+    if (int n = validation_message_count(); n > 0) {
+        std::fprintf(stderr, "shadelab: %d validation messages\n", n);
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace shadelab

@@ -1,0 +1,41 @@
+// The scenes `shadelab compare` sweeps, and how a tessellation level becomes each primitive's
+// segment counts: one number for every kind of mesh, so that levels line up across scenes.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/prepare.h"
+
+namespace shadelab {
+
+struct SweepScene {
+    std::string name;              // in file names and tables: [a-z0-9-]
+    Scene scene;                   // objects' tessellations are overwritten per level
+    std::filesystem::path obj;     // set for an OBJ scene (framed by prepare_obj)
+    std::string purpose;           // what failure it exposes, for the report
+};
+
+// The built-in set, each chosen to expose one failure. The OBJ is written into `work_dir` first.
+std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir);
+// A scene file (.json) or mesh (.obj) given on the command line. Throws InputError.
+SweepScene load_sweep_scene(const std::string& path);
+
+// Levels from `coarse` to `fine`, `count` of them, a geometric series rounded to integers.
+std::vector<int> geometric_levels(int coarse, int fine, int count);
+
+// The scene at tessellation `level` (about 8 = very coarse, 256 = fine):
+//   sphere: segments = level, rings = level / 2; torus: segments = level, rings = level / 2;
+//   icosphere: subdivisions = round(log2(level / 8)) + 1, at most 6; plane: level / 8 cells per side;
+//   cube and OBJ meshes: each triangle split into (level / 8)^2 (a cube's averaged normals are then
+//   recomputed on the split mesh; an OBJ's split vertices take interpolated, renormalised normals).
+PreparedScene prepare_at_level(const SweepScene& scene, int level);
+
+// Each triangle split into k x k by a regular barycentric grid; positions interpolated linearly
+// (the surface does not change), normals interpolated and renormalised.
+Mesh subdivide(const Mesh& mesh, int k);
+
+// True if every object has an exact implicit form, so the reference is the analytic ray-cast.
+bool analytic(const SweepScene& scene);
+
+} // namespace shadelab

@@ -1,0 +1,229 @@
+#include "compare/sweep.h"
+
+#include <cmath>
+
+#include "compare/reference.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+RenderOptions options_for(const Variant& v, const SweepSettings& s, bool ids, uint32_t terms) {
+    RenderOptions o;
+    o.width = s.width;
+    o.height = s.height;
+    o.shading = v.shading;
+    o.terms = terms;
+    o.write_ids = ids;
+    if (!v.frag.empty()) o.frag_spirv = ids ? v.frag_ids : v.frag;
+    return o;
+}
+
+// The colour with coverage (from the ID attachment) and the specular-only picture of the same view.
+Shot shoot(Context& ctx, const PreparedScene& scene, const RenderOptions& colour, const RenderOptions& specular) {
+    Shot shot;
+    Renderer r = create_renderer(ctx, scene, colour);
+    try {
+        render_frames(r, 1);
+        Readback back = read_back(r);
+        shot.color = std::move(back.color);
+        shot.coverage.resize(back.ids.size());
+        for (size_t i = 0; i < back.ids.size(); ++i) shot.coverage[i] = back.ids[i].x != 0;
+    } catch (...) {
+        destroy_renderer(r);
+        throw;
+    }
+    destroy_renderer(r);
+    Renderer s = create_renderer(ctx, scene, specular);
+    try {
+        render_frames(s, 1);
+        shot.specular = read_back(s).color;
+    } catch (...) {
+        destroy_renderer(s);
+        throw;
+    }
+    destroy_renderer(s);
+    shot.highlight = find_highlight(shot.specular, shot.coverage);
+    return shot;
+}
+
+// The lighting model of a variant's reference: Blinn's for blinn-phong, Phong's for the rest
+// (user variants included).
+Variant reference_model(const Variant& v) {
+    Variant m;
+    m.name = v.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
+    m.shading = v.shading == Shading::BlinnPhong ? Shading::BlinnPhong : Shading::Phong;
+    return m;
+}
+
+} // namespace
+
+Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& s) {
+    const Variant model = reference_model(variant);
+    Reference ref;
+    if (analytic(scene)) {
+        const PreparedScene boxes = reference_scene(prepare_at_level(scene, 8));
+        ref.shot = shoot(ctx, boxes, reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
+                         reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading));
+        ref.kind = "analytic ray-cast";
+    } else {
+        const int level = s.finest_level * s.reference_factor;
+        const PreparedScene fine = prepare_at_level(scene, level);
+        ref.shot = shoot(ctx, fine, options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR));
+        ref.kind = model.name + " at tessellation " + std::to_string(level);
+    }
+    return ref;
+}
+
+Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+            const SweepSettings& s, Shot& shot) {
+    const PreparedScene prepared = prepare_at_level(scene, level);
+    Row row;
+    row.scene = scene.name;
+    row.shading = variant.name;
+    row.tessellation = level;
+    row.reference = reference.kind;
+    for (const PreparedObject& o : prepared.objects) {
+        const uint64_t tris = o.mesh.triangle_count();
+        row.triangles += tris;
+        // As scene_gpu.cpp uploads them: flat de-indexed at 9 floats a vertex, the others indexed at 6.
+        if (variant.shading == Shading::Flat) {
+            row.vertex_bytes += tris * 3 * 9 * sizeof(float);
+        } else {
+            row.vertex_bytes += o.mesh.positions.size() * 6 * sizeof(float);
+            row.index_bytes += o.mesh.indices.size() * sizeof(uint32_t);
+        }
+    }
+
+    // Speed: without the ID attachment, which would add to the variant's own cost.
+    Renderer r = create_renderer(ctx, prepared, options_for(variant, s, false, SHADELAB_TERM_ALL));
+    FrameTimes times;
+    try {
+        times = render_frames(r, s.frames + 1);
+    } catch (...) {
+        destroy_renderer(r);
+        throw;
+    }
+    destroy_renderer(r);
+    times.wall_ms.erase(times.wall_ms.begin());  // the first frame carries the shader JIT
+    times.gpu_ms.erase(times.gpu_ms.begin());
+    row.wall_ms = median(times.wall_ms);
+    row.gpu_ms = median(times.gpu_ms);
+    row.vertex_invocations = times.vertex_invocations;
+    row.fragment_invocations = times.fragment_invocations;
+
+    shot = shoot(ctx, prepared, options_for(variant, s, true, SHADELAB_TERM_ALL), options_for(variant, s, false, SHADELAB_TERM_SPECULAR));
+    row.error = compare_images(shot.color, shot.coverage, reference.shot.color, reference.shot.coverage);
+    row.peak_err = peak_error(shot.highlight, reference.shot.highlight);
+    row.centroid_px = centroid_distance(shot.highlight, reference.shot.highlight);
+    return row;
+}
+
+namespace {
+
+// Specular-only pictures of `scene` for each light position, through one renderer whose uniforms
+// are rewritten per step; coverage from one ID render (the geometry does not move).
+std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene, const RenderOptions& ids,
+                                        const RenderOptions& specular, const std::vector<glm::dvec3>& positions) {
+    Coverage coverage;
+    {
+        Renderer r = create_renderer(ctx, scene, ids);
+        render_frames(r, 1);
+        const Readback back = read_back(r);
+        destroy_renderer(r);
+        coverage.resize(back.ids.size());
+        for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
+    }
+    std::vector<Highlight> out;
+    Renderer r = create_renderer(ctx, scene, specular);
+    try {
+        for (const glm::dvec3& p : positions) {
+            r.scene.scene.lights[0].position = p;
+            update_uniforms(r);
+            render_frames(r, 1);
+            out.push_back(find_highlight(read_back(r).color, coverage));
+        }
+    } catch (...) {
+        destroy_renderer(r);
+        throw;
+    }
+    destroy_renderer(r);
+    return out;
+}
+
+StabilitySeries summarise(const std::string& name, const std::vector<double>& angles, const std::vector<Highlight>& h,
+                          const std::vector<Highlight>& ref) {
+    StabilitySeries s;
+    s.shading = name;
+    s.angle_deg = angles;
+    size_t with_highlight = 0;
+    for (size_t i = 0; i < h.size(); ++i) {
+        s.peak.push_back(h[i].peak);
+        // No highlight at this step (flat shading can lose it entirely): no centroid either.
+        const double nan = std::nan("");
+        s.centroid_x.push_back(h[i].pixels ? h[i].centroid.x : nan);
+        s.centroid_y.push_back(h[i].pixels ? h[i].centroid.y : nan);
+        if (!h[i].pixels || !ref[i].pixels) {
+            s.centroid_err_px.push_back(nan);
+            continue;
+        }
+        s.centroid_err_px.push_back(centroid_distance(h[i], ref[i]));
+        s.mean_centroid_err_px += s.centroid_err_px.back();
+        ++with_highlight;
+    }
+    if (with_highlight) s.mean_centroid_err_px /= double(with_highlight);
+    s.peak_cv = coefficient_of_variation(s.peak);
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 1; i + 1 < h.size(); ++i) {
+        if (!h[i - 1].pixels || !h[i].pixels || !h[i + 1].pixels) continue;
+        ++n;
+        const glm::dvec2 d2 = h[i + 1].centroid - 2.0 * h[i].centroid + h[i - 1].centroid;
+        sum += glm::dot(d2, d2);
+    }
+    s.jitter_px = n ? std::sqrt(sum / double(n)) : 0;
+    return s;
+}
+
+} // namespace
+
+std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
+                                         int steps, double arc_deg, const SweepSettings& s) {
+    const PreparedScene prepared = prepare_at_level(scene, level);
+    if (prepared.scene.lights.empty() || prepared.scene.lights[0].type != LightType::Point)
+        throw InputError(scene.name + ": --sweep-light needs a point light first in the scene");
+    const glm::dvec3 eye = prepared.scene.camera.eye, p0 = prepared.scene.lights[0].position;
+    std::vector<double> angles;
+    std::vector<glm::dvec3> positions;
+    for (int i = 0; i < steps; ++i) {
+        const double a = steps == 1 ? 0.0 : -0.5 * arc_deg + arc_deg * i / (steps - 1);
+        const double r = glm::radians(a);
+        const glm::dvec3 q = p0 - eye;  // about the vertical line through the eye
+        angles.push_back(a);
+        positions.push_back(eye + glm::dvec3(q.x * std::cos(r) + q.z * std::sin(r), q.y, -q.x * std::sin(r) + q.z * std::cos(r)));
+    }
+    std::vector<StabilitySeries> out;
+    std::map<Shading, std::vector<Highlight>> references;
+    for (const Variant& v : variants) {
+        const Variant model = reference_model(v);
+        if (!references.count(model.shading)) {
+            if (analytic(scene)) {
+                const PreparedScene boxes = reference_scene(prepared);
+                references[model.shading] = highlights_along(
+                    ctx, boxes, reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
+                    reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading), positions);
+            } else {
+                const PreparedScene fine = prepare_at_level(scene, s.finest_level * s.reference_factor);
+                references[model.shading] = highlights_along(ctx, fine, options_for(model, s, true, SHADELAB_TERM_ALL),
+                                                             options_for(model, s, false, SHADELAB_TERM_SPECULAR), positions);
+            }
+            out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
+        }
+        const auto h = highlights_along(ctx, prepared, options_for(v, s, true, SHADELAB_TERM_ALL),
+                                        options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions);
+        out.push_back(summarise(v.name, angles, h, references[model.shading]));
+    }
+    return out;
+}
+
+} // namespace shadelab

@@ -1,0 +1,75 @@
+// One configuration of `shadelab compare` measured: speed (wall clock, GPU timestamps, invocations)
+// and accuracy against the reference (image metrics and the highlight), plus the light-arc stability sweep.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "compare/scenes.h"
+#include "image/metrics.h"
+#include "render/renderer.h"
+
+namespace shadelab {
+
+// A shading variant: a built-in one, or a user's fragment shader run with phong.vert's inputs.
+struct Variant {
+    std::string name;
+    Shading shading = Shading::Phong;  // pipeline layout (and, for the reference, Blinn or not)
+    std::vector<uint32_t> frag;        // user variant: SPIR-V without and with WRITE_ID
+    std::vector<uint32_t> frag_ids;
+};
+
+struct SweepSettings {
+    uint32_t width = 256, height = 256;
+    int frames = 5;              // timed frames, after one untimed warm-up frame
+    int reference_factor = 4;    // meshes without an analytic form: phong at this many times the finest level
+    int finest_level = 256;
+};
+
+// A rendered picture with its coverage and its specular-only twin.
+struct Shot {
+    ImageF color;
+    Coverage coverage;
+    ImageF specular;
+    Highlight highlight;
+};
+
+// The reference of one scene for one lighting model (Phong's R or Blinn's H), made once and reused.
+struct Reference {
+    Shot shot;
+    std::string kind;  // "analytic ray-cast" or "phong at tessellation N"
+};
+
+struct Row {
+    std::string scene, shading;
+    int tessellation = 0;
+    uint64_t triangles = 0, vertex_bytes = 0, index_bytes = 0;
+    double wall_ms = 0, gpu_ms = 0;
+    uint64_t vertex_invocations = 0, fragment_invocations = 0;
+    ErrorMetrics error;
+    double peak_err = 0, centroid_px = 0;
+    std::string reference;
+};
+
+// The reference of `scene` for `variant`'s lighting model.
+Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& settings);
+
+// Measures one configuration; `shot` receives the variant's pictures.
+Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+            const SweepSettings& settings, Shot& shot);
+
+// The light-arc sweep: the scene's first light rotated about the world Y axis through the eye,
+// from -arc/2 to +arc/2 degrees in `steps` steps, over the mesh at `level`.
+struct StabilitySeries {
+    std::string shading;
+    std::vector<double> angle_deg, peak, centroid_x, centroid_y;  // per step; centroid NaN where no highlight
+    std::vector<double> centroid_err_px;  // distance to the reference's, per step; NaN where either has none
+    double peak_cv = 0;          // coefficient of variation of the peak over the steps
+    double jitter_px = 0;        // RMS of the centroid path's second difference (steps with a highlight):
+                                 // popping, not the steady motion that follows the light
+    double mean_centroid_err_px = 0;  // over the steps where both have a highlight
+};
+std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
+                                         int steps, double arc_deg, const SweepSettings& settings);
+
+} // namespace shadelab
