@@ -20,12 +20,13 @@ add_executable(shadelab_unit_tests
   test_scene.cpp
   test_image.cpp
   test_metrics.cpp
+  test_compare_cpu.cpp
   test_glsl.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 gtest_discover_tests(shadelab_unit_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
-add_executable(shadelab_gpu_tests test_readback.cpp test_reference.cpp gpu_test_env.cpp)
+add_executable(shadelab_gpu_tests test_readback.cpp test_reference.cpp test_compare.cpp gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 gtest_discover_tests(shadelab_gpu_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS gpu)
 

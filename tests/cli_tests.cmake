@@ -25,3 +25,11 @@ cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
 cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7" render --device 7)
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
+
+# shadelab compare: a trimmed sweep with shards and a merge, a user variant, and its errors.
+add_test(NAME cli.compare_trimmed_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweep.sh $<TARGET_FILE:shadelab> ${OUT}/compare
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/variants/normalized_phong.frag)
+set_tests_properties(cli.compare_trimmed_sweep PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
+cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
+cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)

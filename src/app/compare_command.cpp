@@ -65,7 +65,14 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         for (bool ids : {false, true}) {
             GlslResult r = compile_glsl(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
                                         ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
-            if (!r.ok()) throw InputError(r.error);
+            if (!r.ok()) {
+                // One line, as every input error is: glslang's "FILE:LINE: message" lines joined.
+                std::string line, part;
+                std::istringstream lines(r.error);
+                while (std::getline(lines, part))
+                    if (part.find("compilation errors") == std::string::npos) line += (line.empty() ? "" : "; ") + part;
+                throw InputError(line);
+            }
             (ids ? v.frag_ids : v.frag) = std::move(r.spirv);
         }
         out.push_back(v);

@@ -1,0 +1,30 @@
+#!/bin/sh
+# The trimmed sweep CI runs: one scene, two variants (plus a user variant), two levels, 64x64; then the
+# same sweep in two shards, merged. Checks that every output the contract names is written.
+#   compare_sweep.sh SHADELAB OUT_DIR SCENE VARIANT_FRAG
+set -u
+shadelab=$1; out=$2; scene=$3; variant=$4
+rm -rf "$out"
+fail() { echo "FAIL: $*"; exit 1; }
+common="--shading gouraud,phong --variant $variant --tessellations 8,16 --size 64x64 --frames 1 --sweep-light 6 --quiet"
+"$shadelab" compare "$scene" $common --target-error 0.05 --out "$out/full" >"$out.log" 2>&1 || { cat "$out.log"; fail "sweep exited $?"; }
+grep -q "cheapest configuration with RMSE <= 0.05" "$out.log" || fail "no recommendation printed"
+for f in results.csv results.json report.html images; do [ -e "$out/full/$f" ] || fail "missing $f"; done
+# Charts need Debian's matplotlib; without it the run says so and still writes CSV and JSON.
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  for f in error_vs_time error_vs_triangles stability; do
+    [ -s "$out/full/$f.png" ] && [ -s "$out/full/$f.svg" ] || fail "missing chart $f"
+  done
+fi
+rows=$(($(wc -l <"$out/full/results.csv") - 1))
+[ "$rows" = 6 ] || fail "expected 6 rows (3 variants x 2 levels), got $rows"
+head -1 "$out/full/results.csv" | grep -q "^scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch" || fail "CSV columns"
+grep -q '"recommendation"' "$out/full/results.json" || fail "no recommendation in the JSON"
+ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
+# Shards: 0/2 and 1/2 together hold every row, and --merge joins them.
+"$shadelab" compare "$scene" $common --shard 0/2 --out "$out/s0" --no-charts >/dev/null || fail "shard 0"
+"$shadelab" compare "$scene" $common --shard 1/2 --out "$out/s1" --no-charts >/dev/null || fail "shard 1"
+[ $(($(wc -l <"$out/s0/results.csv") - 1)) = 3 ] || fail "shard 0 should have 3 rows"
+"$shadelab" compare --merge "$out/s0" "$out/s1" --out "$out/merged" --no-charts >/dev/null || fail "merge"
+[ $(($(wc -l <"$out/merged/results.csv") - 1)) = 6 ] || fail "merged should have 6 rows"
+echo ok

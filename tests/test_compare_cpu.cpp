@@ -1,0 +1,82 @@
+// The CPU parts of `shadelab compare`: tessellation levels, mesh subdivision, the recommendation.
+#include <gtest/gtest.h>
+
+#include "compare/results.h"
+#include "compare/scenes.h"
+#include "mesh/primitives.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+TEST(CompareLevels, GeometricFromCoarseToFine) {
+    EXPECT_EQ(geometric_levels(8, 256, 6), (std::vector<int>{8, 16, 32, 64, 128, 256}));
+    EXPECT_EQ(geometric_levels(8, 256, 1), (std::vector<int>{8}));
+    EXPECT_EQ(geometric_levels(8, 8, 3), (std::vector<int>{8}));  // repeats dropped
+}
+
+TEST(CompareLevels, LevelSetsSegmentsAndRings) {
+    SweepScene s;
+    s.scene.objects.resize(1);
+    s.scene.objects[0].mesh.primitive = Primitive::Sphere;
+    EXPECT_EQ(prepare_at_level(s, 8).objects[0].mesh.triangle_count(), make_sphere(8, 4).triangle_count());
+    EXPECT_EQ(prepare_at_level(s, 64).objects[0].mesh.triangle_count(), make_sphere(64, 32).triangle_count());
+    s.scene.objects[0].mesh.primitive = Primitive::Cube;
+    EXPECT_EQ(prepare_at_level(s, 32).objects[0].mesh.triangle_count(), 12u * 16u);
+}
+
+TEST(CompareSubdivide, SplitsEachTriangleIntoKSquaredOnTheSameSurface) {
+    const Mesh cube = make_cube();
+    const Mesh m = subdivide(cube, 3);
+    EXPECT_EQ(m.triangle_count(), cube.triangle_count() * 9);
+    double area = 0;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+        const glm::vec3 n = glm::cross(b - a, c - a);
+        area += 0.5 * glm::length(n);
+        // Same winding as the face it came from: the cross product points along the face normal.
+        EXPECT_GT(glm::dot(n, m.normals[m.indices[t]]), 0);
+        EXPECT_LE(glm::max(glm::max(std::abs(a.x), std::abs(a.y)), std::abs(a.z)), 1.0f + 1e-6f);
+    }
+    EXPECT_NEAR(area, 24.0, 1e-4);
+    EXPECT_EQ(subdivide(cube, 1).triangle_count(), cube.triangle_count());
+}
+
+Row row(const std::string& scene, const std::string& shading, double rmse, double ms, uint64_t invocations) {
+    Row r;
+    r.scene = scene;
+    r.shading = shading;
+    r.error.rmse = rmse;
+    r.wall_ms = ms;
+    r.fragment_invocations = invocations;
+    return r;
+}
+
+TEST(CompareRecommend, CheapestThatMeetsTheTargetPerScene) {
+    const std::vector<Row> rows = {row("a", "flat", 0.05, 0.1, 10), row("a", "phong", 0.004, 0.5, 10), row("a", "gouraud", 0.009, 0.3, 20),
+                                   row("a", "blinn", 0.009, 0.3, 15), row("b", "flat", 0.2, 0.1, 1)};
+    const auto recs = recommend(rows, 0.01);
+    ASSERT_EQ(recs.size(), 2u);
+    ASSERT_TRUE(recs[0].row);
+    EXPECT_EQ(recs[0].row->shading, "blinn");  // same time as gouraud, fewer invocations
+    EXPECT_FALSE(recs[1].row);                 // nothing in b meets 0.01
+    const auto j = recommendation_json(recs, 0.01);
+    EXPECT_EQ(j["scenes"]["a"]["shading"], "blinn");
+    EXPECT_TRUE(j["scenes"]["b"].is_null());
+}
+
+TEST(CompareResults, RowsRoundTripThroughJson) {
+    Row r = row("s", "phong", 0.01, 1.5, 7);
+    r.tessellation = 32;
+    r.error.coverage_mismatch = 12;
+    r.reference = "analytic ray-cast";
+    const Row back = row_from_json(row_json(r), "x.json");
+    EXPECT_EQ(back.scene, "s");
+    EXPECT_EQ(back.tessellation, 32);
+    EXPECT_EQ(back.error.coverage_mismatch, 12);
+    EXPECT_EQ(back.error.rmse, 0.01);
+    EXPECT_THROW(row_from_json(nlohmann::json::object(), "x.json"), InputError);
+}
+
+} // namespace
+} // namespace shadelab
