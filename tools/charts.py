@@ -188,7 +188,7 @@ def report(doc, out, charts):
     if refs:
         parts.append("<h2>Scenes and references</h2><ul>")
         for name, r in refs.items():
-            parts.append(f"<li><b>{html.escape(name)}</b>: {html.escape(r.get('purpose', ''))}. Reference: {html.escape(r['kind'])}.</li>")
+            parts.append(f"<li><b>{html.escape(name)}</b>: {html.escape(r.get('purpose', ''))}. Reference: {html.escape('; '.join(f'{m}: {k}' for m, k in r.get('reference', {}).items()))}.</li>")
         parts.append("</ul>")
     rec = doc.get("recommendation") or {}
     if rec:

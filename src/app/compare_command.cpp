@@ -161,6 +161,7 @@ int run_merge(const CompareArgs& a) {
         }
         if (doc.is_null()) doc = shard;
         if (shard.contains("stability") && !shard["stability"].empty()) doc["stability"] = shard["stability"];
+        if (shard.contains("references")) doc["references"].merge_patch(shard["references"]);
         for (const nlohmann::json& j : shard.at("rows")) {
             rows.push_back(row_from_json(j, file.string()));
             all_rows.push_back(j);
@@ -225,7 +226,8 @@ int run_compare(const CompareArgs& a) {
             if (it == cache.end()) {
                 it = cache.emplace(std::pair{c.scene, model}, make_reference(ctx, scene, variant, settings)).first;
                 write_png(out / image_name(scene.name, "reference-" + model), it->second.shot.color, Encoding::Linear);
-                references[scene.name] = {{"kind", it->second.kind}, {"purpose", scene.purpose}};
+                references[scene.name]["purpose"] = scene.purpose;
+                references[scene.name]["reference"][model] = it->second.kind;
             }
             Shot shot;
             Row row = measure(ctx, scene, variant, c.level, it->second, settings, shot);
