@@ -51,6 +51,7 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/render/renderer.cpp
+  src/render/auto_tessellation.cpp
   src/app/render_command.cpp
   src/compare/reference.cpp
   src/compare/scenes.cpp

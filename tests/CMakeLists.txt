@@ -21,6 +21,7 @@ add_executable(shadelab_unit_tests
   test_image.cpp
   test_metrics.cpp
   test_compare_cpu.cpp
+  test_auto_tessellation.cpp
   test_glsl.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 gtest_discover_tests(shadelab_unit_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS unit)

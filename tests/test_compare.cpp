@@ -1,9 +1,12 @@
 // `shadelab compare` on the GPU: the figures its story rests on, measured and asserted with a margin.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "compare/results.h"
 #include "compare/sweep.h"
 #include "gpu_test_env.h"
+#include "render/auto_tessellation.h"
 
 namespace shadelab {
 namespace {
@@ -91,6 +94,24 @@ TEST_F(CompareTest, LightArcShowsGouraudPoppingAndPhongSteady) {
     EXPECT_GT(series[1].peak_cv, 0.5);
     EXPECT_LT(series[2].peak_cv, 0.02);
     EXPECT_EQ(series[1].peak.size(), 30u);
+}
+
+TEST_F(CompareTest, AutoTessellationMeetsItsTargetOnTheBuiltInScenes) {
+    // The rule picks L from the variant and the projected size; measured at L, the RMSE against the
+    // analytic reference must be within the target, for every variant and two targets.
+    for (const char* name : {"highlight", "grazing", "ellipsoid", "torus"}) {
+        const SweepScene scene = builtin(name);
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) {
+            const Reference ref = make_reference(test::gpu(), scene, variant(s), settings());
+            for (double target : {0.02, 0.01}) {
+                const int level = auto_level(scene.scene.objects[0], scene.scene.camera, s, target, 128, 128);
+                Shot shot;
+                const Row row = measure(test::gpu(), scene, variant(s), level, ref, settings(), shot);
+                EXPECT_LE(row.error.rmse, target) << name << " " << to_string(s) << " at " << level;
+                std::printf("auto %s %s target %.3f: level %d, rmse %.5f\n", name, to_string(s), target, level, row.error.rmse);
+            }
+        }
+    }
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/auto_tessellation.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -63,6 +64,10 @@ int run_render(const RenderArgs& a) {
     if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
         throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
     const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
+    // "tessellation": "auto" depends on the variant and the image size, known only now.
+    bool any_auto = false;
+    for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
+    if (any_auto) scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)));
 
     size_t triangles = 0;
     for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();

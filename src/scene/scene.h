@@ -48,6 +48,10 @@ struct MeshSpec {
     double major = 1.0;    // torus
     double minor = 0.4;    // torus
     std::filesystem::path file;  // Primitive::File: resolved against the scene file's folder
+    // "tessellation": "auto" (sphere, icosphere, torus): segments, rings or subdivisions are chosen per
+    // render from the projected size and the variant (render/auto_tessellation.h), for this RMSE.
+    bool auto_tessellation = false;
+    double target_error = 0.01;
 };
 
 struct Object {

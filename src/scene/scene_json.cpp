@@ -316,6 +316,24 @@ struct Reader {
         return l;
     }
 
+    // "tessellation": "auto" with an optional "target_error" in (0, 1]; explicit counts then make no sense.
+    void auto_tessellation(const json& j, const std::string& path, MeshSpec& m) const {
+        const json* t = find(j, "tessellation");
+        const json* e = find(j, "target_error");
+        if (!t) {
+            if (e) fail(child(path, "target_error"), "needs \"tessellation\": \"auto\"");
+            return;
+        }
+        if (string(*t, child(path, "tessellation")) != "auto") fail(child(path, "tessellation"), "must be \"auto\"");
+        for (const char* key : {"segments", "rings", "subdivisions"})
+            if (find(j, key)) fail(child(path, key), "not with \"tessellation\": \"auto\"");
+        m.auto_tessellation = true;
+        if (e) {
+            m.target_error = number(*e, child(path, "target_error"));
+            if (!(m.target_error > 0 && m.target_error <= 1)) fail(child(path, "target_error"), "must be > 0 and <= 1");
+        }
+    }
+
     MeshSpec mesh(const json& j, const std::string& path) const {
         object(j, path);
         const json* prim = find(j, "primitive");
@@ -335,17 +353,17 @@ struct Reader {
         }
         const std::string kind = string(*prim, child(path, "primitive"));
         if (kind == "sphere") {
-            check_keys(j, path, {"primitive", "segments", "rings"}, "a sphere");
+            check_keys(j, path, {"primitive", "segments", "rings", "tessellation", "target_error"}, "a sphere");
             m.primitive = Primitive::Sphere;
             opt_int(j, path, "segments", 3, kMaxSegments, m.segments);  // MeshSpec's defaults: 32 x 16
             opt_int(j, path, "rings", 2, kMaxSegments, m.rings);
         } else if (kind == "icosphere") {
-            check_keys(j, path, {"primitive", "subdivisions"}, "an icosphere");
+            check_keys(j, path, {"primitive", "subdivisions", "tessellation", "target_error"}, "an icosphere");
             m.primitive = Primitive::Icosphere;
             m.subdivisions = 3;
             opt_int(j, path, "subdivisions", 0, kMaxIcoSubdivisions, m.subdivisions);
         } else if (kind == "torus") {
-            check_keys(j, path, {"primitive", "major", "minor", "segments", "rings"}, "a torus");
+            check_keys(j, path, {"primitive", "major", "minor", "segments", "rings", "tessellation", "target_error"}, "a torus");
             m.primitive = Primitive::Torus;
             m.segments = 48;
             m.rings = 24;
@@ -370,6 +388,7 @@ struct Reader {
             fail(child(path, "primitive"),
                  "unknown primitive " + quote_text(kind) + " (sphere, icosphere, torus, cube, plane)");
         }
+        auto_tessellation(j, path, m);
         return m;
     }
 
