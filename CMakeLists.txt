@@ -72,6 +72,7 @@ add_executable(shadelab src/app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
+install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
 
 if(SHADELAB_TESTS)
   enable_testing()

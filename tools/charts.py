@@ -209,12 +209,13 @@ def report(doc, out, charts):
         for s in doc["stability"]:
             parts.append(f"<tr><td>{html.escape(s['shading'])}</td><td>{s['peak_cv']:.4f}</td><td>{s['jitter_px']:.3f}</td><td>{s['mean_centroid_err_px']:.3f}</td></tr>")
         parts.append("</table>")
-    ranked = sorted(rows, key=lambda r: r["rmse"])
-    if ranked:
-        parts.append("<h2>Worst configurations</h2>")
-        parts += [strip(out, r) for r in ranked[::-1][:3]]
-        parts.append("<h2>Best configurations</h2>")
-        parts += [strip(out, r) for r in ranked[:3]]
+    # Per scene, its worst and its best configuration by RMSE: overall the best are all exact cubes.
+    if rows:
+        parts.append("<h2>Worst and best configuration of each scene</h2><p>reference | variant | heat map</p>")
+        for scene, srows in by_scene(rows).items():
+            ranked = sorted(srows, key=lambda r: r["rmse"])
+            parts.append(strip(out, ranked[-1]).replace("<h4>", "<h4>worst, ", 1))
+            parts.append(strip(out, ranked[0]).replace("<h4>", "<h4>best, ", 1))
     parts.append("<h2>All configurations</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>")
     for r in rows:
         parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")

@@ -112,7 +112,11 @@ void progress(bool quiet, size_t done, size_t total, const std::string& label) {
 
 // Draws the charts and the report with Debian's matplotlib; a missing Python or matplotlib is one line.
 void draw_charts(const std::filesystem::path& out) {
+    // SHADELAB_CHARTS, else the installed copy beside the binary (PREFIX/share/shadelab), else the source tree.
     std::filesystem::path script = SHADELAB_SOURCE_DIR "/tools/charts.py";
+    std::error_code ec;
+    const auto installed = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/shadelab/charts.py";
+    if (!ec && std::filesystem::exists(installed)) script = installed;
     if (const char* env = std::getenv("SHADELAB_CHARTS")) script = env;
     if (!std::filesystem::exists(script)) {
         std::fprintf(stderr, "shadelab: charts skipped: %s not found (set SHADELAB_CHARTS)\n", script.c_str());
@@ -206,7 +210,15 @@ int run_compare(const CompareArgs& a) {
     std::vector<Config> mine;
     for (size_t c = 0; c < configs.size(); ++c)
         if (int(c % size_t(shards)) == shard) mine.push_back(configs[c]);
-    const bool stability = a.sweep_light > 0 && shard == 0;
+    bool stability = a.sweep_light > 0 && shard == 0;
+    if (stability) {
+        // The arc turns the first light of the first scene, which must be a point light.
+        const PreparedScene first = prepare_at_level(scenes.front(), 8);
+        if (first.scene.lights.empty() || first.scene.lights[0].type != LightType::Point) {
+            std::fprintf(stderr, "shadelab: no light arc: the first light of %s is not a point light\n", scenes.front().name.c_str());
+            stability = false;
+        }
+    }
 
     const char* validation = std::getenv("SHADELAB_VALIDATION");
     Context ctx = create_context({a.device, validation && std::string(validation) != "0" && *validation, {}, {}});

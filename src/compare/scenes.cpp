@@ -174,7 +174,10 @@ PreparedScene prepare_at_level(const SweepScene& s, int level) {
         if (o.mesh.primitive != Primitive::Cube && o.mesh.primitive != Primitive::File) continue;
         Mesh& mesh = p.objects[i].mesh;
         mesh = subdivide(mesh, k_of(level));
-        if (o.normals != NormalMode::Mesh) compute_vertex_normals(mesh, o.normals, o.crease_angle);
+        // A cube's averaged normals belong to the split mesh, as a finely built cube would have them; an
+        // OBJ's stay interpolated from its own vertices (averaging the split, flat faces would undo them).
+        if (o.mesh.primitive == Primitive::Cube && o.normals != NormalMode::Mesh)
+            compute_vertex_normals(mesh, o.normals, o.crease_angle);
     }
     return p;
 }
