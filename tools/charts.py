@@ -202,7 +202,7 @@ def report(doc, out, charts):
         for name in ("error_vs_time", "error_vs_triangles", "stability"):
             if os.path.exists(os.path.join(out, name + ".png")):
                 parts.append(f"<div class='chart'><img src='{embed(os.path.join(out, name + '.png'))}'></div>")
-    else:
+    elif plt is None:
         parts.append("<p><b>Charts missing:</b> Debian's python3-matplotlib is not installed.</p>")
     if doc.get("stability"):
         parts.append("<h2>Stability under a moving light</h2><table><tr><th>variant</th><th>peak CV</th><th>centroid jitter (px)</th><th>mean centroid error (px)</th></tr>")

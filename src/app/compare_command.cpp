@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <sys/wait.h>
+
 #include "app/render_command.h"
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
@@ -123,7 +125,10 @@ void draw_charts(const std::filesystem::path& out) {
         return;
     }
     const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "shadelab: charts incomplete (see the line above)\n");
+    // Exit 3: no matplotlib, which the script has said in its one line; the report is written without charts.
+    const int status = std::system(cmd.c_str());
+    if (status != 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 3))
+        std::fprintf(stderr, "shadelab: charts failed: %s exited with status %d\n", script.c_str(), status);
 }
 
 void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, const std::vector<Row>& rows, bool charts) {
