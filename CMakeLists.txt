@@ -31,7 +31,8 @@ shadelab_add_shaders(shadelab_shaders
   MODULES
     flat.vert flat.frag flat.frag:WRITE_ID
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
-    phong.vert phong.frag phong.frag:WRITE_ID)
+    phong.vert phong.frag phong.frag:WRITE_ID
+    reference.vert reference.frag reference.frag:WRITE_ID)
 
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC
@@ -49,6 +50,7 @@ add_library(shadelab_core STATIC
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/image/image.cpp
+  src/image/metrics.cpp
   src/gpu/context.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
@@ -57,8 +59,16 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/render/renderer.cpp
-  src/app/render_command.cpp)
+  src/render/auto_tessellation.cpp
+  src/app/render_command.cpp
+  src/compare/reference.cpp
+  src/compare/scenes.cpp
+  src/compare/sweep.cpp
+  src/compare/results.cpp
+  src/app/compare_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+# Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
+set_source_files_properties(src/app/compare_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
@@ -71,6 +81,7 @@ add_executable(shadelab src/app/main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
+install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
 
 if(SHADELAB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -24,6 +24,9 @@ add_executable(shadelab_unit_tests
   test_obj.cpp
   test_scene.cpp
   test_image.cpp
+  test_metrics.cpp
+  test_compare_cpu.cpp
+  test_auto_tessellation.cpp
   test_glsl.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
@@ -32,7 +35,8 @@ target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_mai
 gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
-add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp oracle_check.cpp gpu_test_env.cpp)
+add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp oracle_check.cpp
+  gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu)
 
