@@ -37,6 +37,7 @@ shadelab_add_shaders(shadelab_shaders
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC
   src/scene/scene.cpp
+  src/scene/json_text.cpp
   src/scene/scene_json.cpp
   src/mesh/primitives.cpp
   src/mesh/normals.cpp
