@@ -22,6 +22,8 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(glslang CONFIG REQUIRED)  # after Threads, which its config needs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glfw3 REQUIRED)                          # the viewer's window
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev 1.86, with its backends
 
 # GLSL -> SPIR-V at build time, embedded in the binary. Each fragment shader is also built with
 # WRITE_ID, which adds the primitive-ID attachment the oracle tests read.
@@ -49,7 +51,10 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/render/renderer.cpp
-  src/app/render_command.cpp)
+  src/app/render_command.cpp
+  src/scene/scene_write.cpp
+  src/app/view_camera.cpp
+  src/app/view_reload.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_core
@@ -58,8 +63,20 @@ target_link_libraries(shadelab_core
     glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads)
 shadelab_warnings(shadelab_core)
 
+# `shadelab view`: the window, swapchain and ImGui overlay around the shared frame.
+add_library(shadelab_view STATIC
+  src/gpu/swapchain.cpp
+  src/gpu/imgui_overlay.cpp
+  src/app/view_window.cpp
+  src/app/view_ui.cpp
+  src/app/view_command.cpp)
+target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
+# Hot reload watches the source tree's shaders/ by default (--shaders overrides).
+target_compile_definitions(shadelab_view PRIVATE SHADELAB_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+shadelab_warnings(shadelab_view)
+
 add_executable(shadelab src/app/main.cpp)
-target_link_libraries(shadelab PRIVATE shadelab_core)
+target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 

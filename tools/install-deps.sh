@@ -6,7 +6,8 @@ packages="
   cmake ninja-build g++ pkg-config
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
-  libglm-dev libglfw3-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+  libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+  xvfb
   libgtest-dev
 "
 missing=""

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/render_command.h"
+#include "app/view_command.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     shadelab::RenderArgs render;
     shadelab::add_render_command(app, render);
+    shadelab::ViewArgs view;
+    shadelab::add_view_command(app, view);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (app.got_subcommand("render")) return shadelab::run_render(render);
+        if (app.got_subcommand("view")) return shadelab::run_view(view);
     } catch (const shadelab::InputError& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
         return 2;

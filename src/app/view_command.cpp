@@ -1,0 +1,305 @@
+#include "app/view_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include "app/render_command.h"
+#include "app/view_camera.h"
+#include "app/view_reload.h"
+#include "app/view_ui.h"
+#include "app/view_window.h"
+#include "scene/scene_json.h"
+#include "scene/scene_write.h"
+#include "util/error.h"
+
+#ifndef SHADELAB_SHADER_SOURCE_DIR
+#define SHADELAB_SHADER_SOURCE_DIR ""
+#endif
+
+namespace shadelab {
+
+void add_view_command(CLI::App& app, ViewArgs& a) {
+    CLI::App* cmd = app.add_subcommand("view", "Explore a scene live in a window (GLFW + Dear ImGui)");
+    cmd->add_option("scene", a.scene, "Scene file (.json) or mesh (.obj); default: the built-in sphere scene");
+    cmd->add_option("--size", a.size, "Window size WxH")->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Draw N frames, then exit (for scripted runs)")->check(CLI::Range(1, 100000));
+    cmd->add_option("--screenshot", a.screenshot, "PNG of the last presented frame (with --frames); F12 otherwise");
+    cmd->add_flag("--hide-ui", a.hide_ui, "No panel or markers: the picture is exactly what `render` draws");
+    cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
+    cmd->add_option("--shaders", a.shaders, "Folder of GLSL sources to hot-reload (default: the source tree's shaders/)");
+    cmd->add_option("--save", a.save, "Scene file that S writes")->capture_default_str();
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool validation_from_env() {
+    const char* v = std::getenv("SHADELAB_VALIDATION");
+    return v && std::string(v) != "0" && std::string(v) != "";
+}
+
+// As `render` opens it, so that the same argument gives the same scene.
+PreparedScene load_prepared(const std::string& path, fs::path& obj_file) {
+    if (path.empty()) return prepare_scene(default_scene());
+    fs::path p(path);
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj") {
+        obj_file = p;
+        return prepare_obj(p);
+    }
+    return prepare_scene(load_scene(p));
+}
+
+// Index of a variant's shader files in the hot-reload cache: Blinn-Phong shares Phong's.
+int variant_slot(Shading s) { return s == Shading::Flat ? 0 : s == Shading::Gouraud ? 1 : 2; }
+
+struct Reload {
+    ShaderWatch watch;
+    bool active = false;                // a file changed since the start: compile from disk from now on
+    std::map<int, VariantSpirv> good;   // the last good compile of each variant's shaders
+    double next_poll = 0;
+};
+
+// Compiles a variant from disk (once hot reload is active); a failure leaves the last good one in place.
+void refresh_variant(Reload& r, ViewState& st, Shading s) {
+    if (!r.active) return;
+    VariantSpirv v = compile_variant(r.watch.dir, s);
+    if (v.ok()) {
+        r.good[variant_slot(s)] = std::move(v);
+        st.shader_error.clear();
+    } else {
+        st.shader_error = v.error;
+    }
+}
+
+Renderer build_renderer(Context& ctx, const ViewState& st, Shading shading, VkExtent2D extent, const Reload& reload) {
+    RenderOptions o;
+    o.width = extent.width;
+    o.height = extent.height;
+    o.shading = shading;
+    o.terms = st.terms;
+    if (auto it = reload.good.find(variant_slot(shading)); it != reload.good.end()) {
+        o.vert_spirv = it->second.vert;
+        o.frag_spirv = it->second.frag;
+    }
+    return create_renderer(ctx, prepare_scene(st.scene), o);
+}
+
+// The target follows the window; the readback buffers are the headless path's and stay unused here.
+void resize_renderer(Renderer& r, VkExtent2D e) {
+    vkDeviceWaitIdle(r.ctx->device);
+    destroy_target(*r.ctx, r.target);
+    r.target = create_target(*r.ctx, e, false);
+    r.options.width = e.width;
+    r.options.height = e.height;
+    update_uniforms(r);
+}
+
+// The live scene's camera, lights, background and materials into a renderer built from it.
+void sync_uniforms(Renderer& r, const ViewState& st) {
+    r.scene.scene.camera = st.scene.camera;
+    r.scene.scene.lights = st.scene.lights;
+    r.scene.scene.background = st.scene.background;
+    for (size_t i = 0; i < r.scene.objects.size() && i < st.scene.objects.size(); ++i)
+        r.scene.objects[i].material = st.scene.objects[i].material;
+    update_uniforms(r);
+}
+
+size_t triangle_count(const Renderer& r) {
+    size_t n = 0;
+    for (const PreparedObject& o : r.scene.objects) n += o.mesh.triangle_count();
+    return n;
+}
+
+double seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Mouse and keys outside the panel: orbit (left), pan (right or middle), zoom (wheel), R, S, F12, Esc.
+bool handle_input(GLFWwindow* window, ViewState& st, PanelActions& a) {
+    ImGuiIO& io = ImGui::GetIO();
+    bool camera = false;
+    if (!io.WantCaptureKeyboard) {
+        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+        if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) a.reset_camera = true;
+        if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) a.save = true;
+        if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) a.screenshot = true;
+    }
+    if (!io.WantCaptureMouse && st.dragged_light < 0 && !st.dragging_divider) {
+        const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;
+        if (ImGui::IsMouseDragging(0, 0.0f) && (dx != 0 || dy != 0)) {
+            orbit_camera(st.scene.camera, -dx * 0.008, dy * 0.008);
+            camera = true;
+        } else if ((ImGui::IsMouseDragging(1, 0.0f) || ImGui::IsMouseDragging(2, 0.0f)) && (dx != 0 || dy != 0)) {
+            pan_camera(st.scene.camera, dx, dy, st.height);
+            camera = true;
+        }
+        if (io.MouseWheel != 0) {
+            zoom_camera(st.scene.camera, std::pow(0.9, double(io.MouseWheel)));
+            camera = true;
+        }
+    }
+    return camera;
+}
+
+} // namespace
+
+int run_view(const ViewArgs& a) {
+    uint32_t width = 0, height = 0;
+    parse_size(a.size, width, height);
+    ViewState st;
+    PreparedScene prepared = load_prepared(a.scene, st.obj_file);
+    st.scene = prepared.scene;
+    st.home = st.scene.camera;
+
+    Reload reload;
+    st.shader_dir = a.shaders.empty() ? fs::path(SHADELAB_SHADER_SOURCE_DIR) : fs::path(a.shaders);
+    std::error_code ec;
+    if (!st.shader_dir.empty() && !fs::is_directory(st.shader_dir, ec)) {
+        if (!a.shaders.empty()) throw InputError("--shaders " + a.shaders + ": not a folder");
+        st.shader_dir.clear();  // an installed binary without its source tree: nothing to watch
+    }
+    if (!st.shader_dir.empty()) reload.watch = watch_shaders(st.shader_dir);
+
+    ViewWindow win = create_view_window(width, height, a.device, validation_from_env());
+    Renderer left, right;
+    int screenshots = 0;
+    try {
+        st.device = win.ctx.properties.deviceName;
+        VkExtent2D extent = win.composite.extent;
+        RenderOptions options;
+        options.width = extent.width;
+        options.height = extent.height;
+        options.shading = st.scene.shading;
+        left = create_renderer(win.ctx, std::move(prepared), options);
+        st.triangles = triangle_count(left);
+
+        bool resize = false;
+        int frame = 0;  // frames presented
+        while (!glfwWindowShouldClose(win.window)) {
+            glfwPollEvents();
+            const VkExtent2D fb = framebuffer_extent(win);
+            if (fb.width == 0 || fb.height == 0) {  // minimised: nothing to draw until it comes back
+                glfwWaitEventsTimeout(0.1);
+                continue;
+            }
+            if (resize || fb.width != win.swapchain.extent.width || fb.height != win.swapchain.extent.height) {
+                resize_view_window(win);
+                extent = win.composite.extent;
+                resize_renderer(left, extent);
+                if (right.ctx) resize_renderer(right, extent);
+                resize = false;
+            }
+            st.width = extent.width;
+            st.height = extent.height;
+
+            ImGui_ImplVulkan_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            PanelActions act;
+            bool moved = false;
+            if (!a.hide_ui) {
+                act = draw_panel(st);
+                moved = draw_view_overlays(st);
+            }
+            moved |= handle_input(win.window, st, act);
+            ImGui::Render();
+
+            if (act.reset_camera) {
+                st.scene.camera = st.home;
+                moved = true;
+            }
+            if (!reload.watch.dir.empty() && seconds() >= reload.next_poll) {
+                reload.next_poll = seconds() + 0.25;
+                if (shaders_changed(reload.watch)) {
+                    reload.active = true;
+                    act.rebuild = true;
+                }
+            }
+            if (act.rebuild) {
+                refresh_variant(reload, st, st.scene.shading);
+                if (st.split) refresh_variant(reload, st, st.right);
+                // Build the new ones before dropping the old: a failure keeps the last good picture.
+                try {
+                    Renderer l = build_renderer(win.ctx, st, st.scene.shading, extent, reload);
+                    Renderer r;
+                    try {
+                        if (st.split) r = build_renderer(win.ctx, st, st.right, extent, reload);
+                    } catch (...) {
+                        destroy_renderer(l);
+                        throw;
+                    }
+                    destroy_renderer(left);
+                    destroy_renderer(right);
+                    left = std::move(l);
+                    right = std::move(r);
+                    st.triangles = triangle_count(left);
+                } catch (const std::exception& e) {
+                    st.status = e.what();
+                }
+                moved = false;  // the new renderers already have the live scene
+            }
+            if (act.uniforms || moved) {
+                sync_uniforms(left, st);
+                if (right.ctx) sync_uniforms(right, st);
+            }
+            if (act.save) {
+                const fs::path path = a.save;
+                try {
+                    write_scene(path, st.scene);
+                    st.status = "saved " + path.string() + ": shadelab render " + path.string() + " --size " +
+                                std::to_string(extent.width) + "x" + std::to_string(extent.height);
+                    if (st.terms != SHADELAB_TERM_ALL || st.split) st.status += " (the term view and split are not scene settings)";
+                } catch (const std::exception& e) {
+                    st.status = e.what();
+                }
+            }
+
+            ViewFrame f;
+            f.left = &left;
+            f.right = st.split && right.ctx ? &right : nullptr;
+            f.divider = st.divider;
+            f.ui = a.hide_ui ? nullptr : ImGui::GetDrawData();
+            // With --frames N the N-th presented frame is the screenshot; a frame that could not be
+            // presented (the window changed size) is drawn again.
+            const bool final_shot = a.frames > 0 && frame == a.frames - 1 && !a.screenshot.empty();
+            f.screenshot = final_shot || act.screenshot;
+            const FrameStats stats = draw_view_frame(win, f);
+            resize = stats.out_of_date;
+            if (!stats.presented) continue;
+            st.cpu_ms = stats.cpu_ms;
+            st.gpu_ms = stats.gpu_ms;
+            if (f.screenshot) {
+                const std::string path =
+                    !a.screenshot.empty() ? a.screenshot : "shadelab-view-" + std::to_string(++screenshots) + ".png";
+                write_png(path, screenshot_image(win), Encoding::Linear);
+                st.status = "wrote " + path;
+            }
+            if (a.frames > 0 && ++frame >= a.frames) break;
+        }
+    } catch (...) {
+        destroy_renderer(right);
+        destroy_renderer(left);
+        destroy_view_window(win);
+        throw;
+    }
+    destroy_renderer(right);
+    destroy_renderer(left);
+    destroy_view_window(win);
+    if (int n = validation_message_count(); n > 0) {
+        std::fprintf(stderr, "shadelab: %d validation messages\n", n);
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace shadelab

@@ -1,0 +1,24 @@
+// `shadelab view`: the scene in a GLFW window, with a Dear ImGui panel to change it live.
+#pragma once
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace shadelab {
+
+struct ViewArgs {
+    std::string scene;                     // .json or .obj; empty = the default scene
+    std::string size = "1024x720";         // the window's size
+    int frames = 0;                        // 0: until the window is closed; N: draw N frames and exit
+    std::string screenshot;                // with --frames: the last presented picture goes here
+    bool hide_ui = false;                  // no panel and no markers: the picture equals `render`'s
+    std::string device;
+    std::string shaders;                   // folder watched for hot reload; default: the source tree's
+    std::string save = "shadelab-view.json";  // where S writes the scene
+};
+
+void add_view_command(CLI::App& app, ViewArgs& args);
+// Throws InputError or EnvironmentError (no display, no device); returns the exit code otherwise.
+int run_view(const ViewArgs& args);
+
+} // namespace shadelab

@@ -1,0 +1,85 @@
+#include "scene/scene_write.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+using json = nlohmann::json;
+
+json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+const char* light_type(LightType t) { return t == LightType::Directional ? "directional" : "point"; }
+
+const char* normal_mode(NormalMode m) {
+    switch (m) {
+    case NormalMode::Mesh: return "mesh";
+    case NormalMode::Angle: return "angle";
+    case NormalMode::Area: return "area";
+    case NormalMode::Uniform: return "uniform";
+    }
+    return "mesh";
+}
+
+json mesh(const MeshSpec& m) {
+    switch (m.primitive) {
+    case Primitive::Sphere: return {{"primitive", "sphere"}, {"segments", m.segments}, {"rings", m.rings}};
+    case Primitive::Icosphere: return {{"primitive", "icosphere"}, {"subdivisions", m.subdivisions}};
+    case Primitive::Torus:
+        return {{"primitive", "torus"}, {"major", m.major}, {"minor", m.minor}, {"segments", m.segments}, {"rings", m.rings}};
+    case Primitive::Cube: return {{"primitive", "cube"}};
+    case Primitive::Plane: return {{"primitive", "plane"}, {"subdivisions", m.subdivisions}};
+    case Primitive::File: return {{"file", std::filesystem::absolute(m.file).lexically_normal().string()}};
+    }
+    return {};
+}
+
+} // namespace
+
+std::string scene_to_json(const Scene& s) {
+    json root;
+    root["camera"] = {{"eye", vec(s.camera.eye)},       {"target", vec(s.camera.target)}, {"up", vec(s.camera.up)},
+                      {"fov_y", s.camera.fov_y},        {"near", s.camera.near},          {"far", s.camera.far}};
+    root["background"] = vec(s.background);
+    root["shading"] = to_string(s.shading);
+    root["lights"] = json::array();
+    for (const Light& l : s.lights) {
+        json j = {{"type", light_type(l.type)}};
+        if (l.type == LightType::Point) j["position"] = vec(l.position);
+        else j["direction"] = vec(l.direction);
+        j["ambient"] = vec(l.ambient);
+        j["diffuse"] = vec(l.diffuse);
+        j["specular"] = vec(l.specular);
+        root["lights"].push_back(j);
+    }
+    root["objects"] = json::array();
+    for (const Object& o : s.objects) {
+        root["objects"].push_back({{"mesh", mesh(o.mesh)},
+                                   {"translate", vec(o.translate)},
+                                   {"rotate", vec(o.rotate)},
+                                   {"scale", vec(o.scale)},
+                                   {"normals", normal_mode(o.normals)},
+                                   {"crease_angle", o.crease_angle},
+                                   {"material",
+                                    {{"ambient", vec(o.material.ambient)},
+                                     {"diffuse", vec(o.material.diffuse)},
+                                     {"specular", vec(o.material.specular)},
+                                     {"shininess", o.material.shininess}}}});
+    }
+    // nlohmann writes doubles with enough digits to read back exactly.
+    return root.dump(2) + "\n";
+}
+
+void write_scene(const std::filesystem::path& path, const Scene& scene) {
+    const std::string text = scene_to_json(scene);
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path.string() + ": cannot write scene file");
+}
+
+} // namespace shadelab
