@@ -30,3 +30,6 @@ gtest_discover_tests(shadelab_gpu_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_
 
 # The command line: exit codes, messages, the PNG written.
 include(cli_tests.cmake)
+
+# The viewer: its CPU parts, and screenshots under Xvfb compared with `shadelab render`.
+include(view_tests.cmake)

@@ -1,0 +1,20 @@
+#!/bin/sh
+# The viewer's scripted screenshots under Xvfb, checked against the headless renderer.
+#   view_screenshot.sh hide|ui SHADELAB PNG_COMPARE OUT_DIR NAME SIZE [SCENE]
+# hide: `view --hide-ui` must equal `render` of the same scene and size within 2/255 per channel.
+# ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
+#       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
+set -u
+mode=$1; shadelab=$2; compare=$3; out=$4; name=$5; size=$6; shift 6
+here=$(dirname "$0")
+w=${size%x*}; h=${size#*x}
+run() { "$@"; rc=$?; [ $rc = 0 ] || { echo "exit code $rc from: $*"; exit 1; }; }
+run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png"
+if [ "$mode" = hide ]; then
+  run "$shadelab" render "$@" --size "$size" --output "$out/$name-render.png"
+  run "$compare" "$out/$name-render.png" "$out/$name-view-hide.png" --max-diff 2
+else
+  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --size "$size" --screenshot "$out/$name-view-ui.png"
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-ui.png" --region 16 16 100 60 --expect-differ
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-ui.png" --region $((w - 64)) $((h - 64)) 64 64 --max-diff 2
+fi

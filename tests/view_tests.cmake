@@ -1,0 +1,28 @@
+# `shadelab view`: CPU tests of its parts, and scripted screenshots under a private Xvfb server.
+add_executable(shadelab_view_tests test_view.cpp)
+target_link_libraries(shadelab_view_tests PRIVATE shadelab_core GTest::gtest_main)
+gtest_discover_tests(shadelab_view_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS unit)
+
+add_executable(png_compare png_compare.cpp)
+target_link_libraries(png_compare PRIVATE PkgConfig::STB)
+
+set(VIEW_SCREENSHOT ${CMAKE_CURRENT_SOURCE_DIR}/view_screenshot.sh)
+set(VIEW_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+function(view_test name mode size)
+  add_test(NAME view.${name}
+           COMMAND ${VIEW_SCREENSHOT} ${mode} $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${VIEW_OUT} view-${name} ${size} ${ARGN})
+  set_tests_properties(view.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+endfunction()
+
+# The scripted picture with --hide-ui is the headless render's, within the readback tolerance.
+view_test(matches_render_default hide 200x150)
+view_test(matches_render_two_lights hide 160x120 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
+view_test(matches_render_obj hide 128x128 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
+# With the panel: drawn where it is, the scene untouched elsewhere, and no validation message.
+view_test(ui_panel ui 480x360)
+
+# Without a display: one clear line and exit code 1, whatever the machine running the tests has.
+add_test(NAME view.no_display
+         COMMAND ${CLI_EXPECT} 1 "no display: set DISPLAY or use shadelab render"
+                 env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:shadelab> view --frames 1)
+set_tests_properties(view.no_display PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view)
