@@ -2,6 +2,8 @@
 # The viewer's scripted screenshots under Xvfb, checked against the headless renderer.
 #   view_screenshot.sh hide|ui SHADELAB PNG_COMPARE OUT_DIR NAME SIZE [SCENE]
 # hide: `view --hide-ui` must equal `render` of the same scene and size within 2/255 per channel.
+# split VARIANT: `view --hide-ui --split VARIANT`: left of the middle equals `render` of the scene's
+#       variant, right of it `render --shading VARIANT`.
 # ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
 #       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
 set -u
@@ -9,6 +11,16 @@ mode=$1; shadelab=$2; compare=$3; out=$4; name=$5; size=$6; shift 6
 here=$(dirname "$0")
 w=${size%x*}; h=${size#*x}
 run() { "$@"; rc=$?; [ $rc = 0 ] || { echo "exit code $rc from: $*"; exit 1; }; }
+if [ "$mode" = split ]; then
+  right=$1; shift
+  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --split "$right" --size "$size" --screenshot "$out/$name-view-split.png"
+  run "$shadelab" render "$@" --size "$size" --output "$out/$name-render-left.png"
+  run "$shadelab" render "$@" --shading "$right" --size "$size" --output "$out/$name-render-right.png"
+  half=$((w / 2))
+  run "$compare" "$out/$name-render-left.png" "$out/$name-view-split.png" --region 0 0 $half "$h" --max-diff 2
+  run "$compare" "$out/$name-render-right.png" "$out/$name-view-split.png" --region $half 0 $((w - half)) "$h" --max-diff 2
+  exit 0
+fi
 run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png"
 if [ "$mode" = hide ]; then
   run "$shadelab" render "$@" --size "$size" --output "$out/$name-render.png"

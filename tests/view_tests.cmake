@@ -18,6 +18,8 @@ endfunction()
 view_test(matches_render_default hide 200x150)
 view_test(matches_render_two_lights hide 160x120 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
 view_test(matches_render_obj hide 128x128 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
+# Split view: each half is the headless render of its variant.
+view_test(split_flat_phong split 160x120 flat ${CMAKE_SOURCE_DIR}/scenes/highlight.json)
 # With the panel: drawn where it is, the scene untouched elsewhere, and no validation message.
 view_test(ui_panel ui 480x360)
 
@@ -26,3 +28,9 @@ add_test(NAME view.no_display
          COMMAND ${CLI_EXPECT} 1 "no display: set DISPLAY or use shadelab render"
                  env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:shadelab> view --frames 1)
 set_tests_properties(view.no_display PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view)
+
+# Hot reload: a broken shader is reported and the last good pipeline keeps drawing.
+add_test(NAME view.hot_reload_survives_broken_shader
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_reload.sh
+                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${CMAKE_SOURCE_DIR}/shaders ${VIEW_OUT})
+set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)

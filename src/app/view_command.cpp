@@ -1,6 +1,8 @@
 #include "app/view_command.h"
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -30,16 +32,24 @@ void add_view_command(CLI::App& app, ViewArgs& a) {
     cmd->add_option("scene", a.scene, "Scene file (.json) or mesh (.obj); default: the built-in sphere scene");
     cmd->add_option("--size", a.size, "Window size WxH")->capture_default_str();
     cmd->add_option("--frames", a.frames, "Draw N frames, then exit (for scripted runs)")->check(CLI::Range(1, 100000));
-    cmd->add_option("--screenshot", a.screenshot, "PNG of the last presented frame (with --frames); F12 otherwise");
+    cmd->add_option("--screenshot", a.screenshot, "PNG of the last presented frame, written when the viewer ends (F12 writes numbered ones)");
     cmd->add_flag("--hide-ui", a.hide_ui, "No panel or markers: the picture is exactly what `render` draws");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
     cmd->add_option("--shaders", a.shaders, "Folder of GLSL sources to hot-reload (default: the source tree's shaders/)");
     cmd->add_option("--save", a.save, "Scene file that S writes")->capture_default_str();
+    cmd->add_option("--term", a.term, "Start with one term: full | ambient | diffuse | specular")
+        ->check(CLI::IsMember({"full", "ambient", "diffuse", "specular"}))
+        ->capture_default_str();
+    cmd->add_option("--split", a.split, "Start in split view with this variant right of the divider");
 }
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// Ctrl-C or SIGTERM ends the loop as closing the window does, so the screenshot is still written.
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
 
 bool validation_from_env() {
     const char* v = std::getenv("SHADELAB_VALIDATION");
@@ -73,11 +83,14 @@ struct Reload {
 void refresh_variant(Reload& r, ViewState& st, Shading s) {
     if (!r.active) return;
     VariantSpirv v = compile_variant(r.watch.dir, s);
+    // Also on stderr, for whoever edits the shader in a terminal next to the window.
     if (v.ok()) {
         r.good[variant_slot(s)] = std::move(v);
         st.shader_error.clear();
+        std::fprintf(stderr, "shadelab: shaders reloaded for %s\n", to_string(s));
     } else {
         st.shader_error = v.error;
+        std::fprintf(stderr, "shadelab: shader error (the last good pipeline keeps drawing):\n%s\n", v.error.c_str());
     }
 }
 
@@ -169,6 +182,17 @@ int run_view(const ViewArgs& a) {
         st.shader_dir.clear();  // an installed binary without its source tree: nothing to watch
     }
     if (!st.shader_dir.empty()) reload.watch = watch_shaders(st.shader_dir);
+    if (a.term == "ambient") st.terms = SHADELAB_TERM_AMBIENT;
+    if (a.term == "diffuse") st.terms = SHADELAB_TERM_DIFFUSE;
+    if (a.term == "specular") st.terms = SHADELAB_TERM_SPECULAR;
+    if (!a.split.empty()) {
+        if (!parse_shading(a.split, st.right))
+            throw InputError("--split " + a.split + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        st.split = true;
+    }
+    g_stop = false;
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
 
     ViewWindow win = create_view_window(width, height, a.device, validation_from_env());
     Renderer left, right;
@@ -180,12 +204,15 @@ int run_view(const ViewArgs& a) {
         options.width = extent.width;
         options.height = extent.height;
         options.shading = st.scene.shading;
+        options.terms = st.terms;
         left = create_renderer(win.ctx, std::move(prepared), options);
+        if (st.split) right = build_renderer(win.ctx, st, st.right, extent, reload);
         st.triangles = triangle_count(left);
+        if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
         bool resize = false;
         int frame = 0;  // frames presented
-        while (!glfwWindowShouldClose(win.window)) {
+        while (!glfwWindowShouldClose(win.window) && !g_stop) {
             glfwPollEvents();
             const VkExtent2D fb = framebuffer_extent(win);
             if (fb.width == 0 || fb.height == 0) {  // minimised: nothing to draw until it comes back
@@ -269,22 +296,29 @@ int run_view(const ViewArgs& a) {
             f.right = st.split && right.ctx ? &right : nullptr;
             f.divider = st.divider;
             f.ui = a.hide_ui ? nullptr : ImGui::GetDrawData();
-            // With --frames N the N-th presented frame is the screenshot; a frame that could not be
-            // presented (the window changed size) is drawn again.
-            const bool final_shot = a.frames > 0 && frame == a.frames - 1 && !a.screenshot.empty();
-            f.screenshot = final_shot || act.screenshot;
+            // With --screenshot every frame keeps its copy, and the last one presented is written at the
+            // end, however the loop ends (--frames, Esc, the window closed, SIGTERM).
+            f.screenshot = !a.screenshot.empty() || act.screenshot;
             const FrameStats stats = draw_view_frame(win, f);
             resize = stats.out_of_date;
             if (!stats.presented) continue;
             st.cpu_ms = stats.cpu_ms;
             st.gpu_ms = stats.gpu_ms;
-            if (f.screenshot) {
-                const std::string path =
-                    !a.screenshot.empty() ? a.screenshot : "shadelab-view-" + std::to_string(++screenshots) + ".png";
-                write_png(path, screenshot_image(win), Encoding::Linear);
-                st.status = "wrote " + path;
+            if (act.screenshot) {
+                const std::string path = "shadelab-view-" + std::to_string(++screenshots) + ".png";
+                try {
+                    write_png(path, screenshot_image(win), Encoding::Linear);
+                    st.status = "wrote " + path;
+                } catch (const std::exception& e) {
+                    st.status = e.what();
+                }
             }
-            if (a.frames > 0 && ++frame >= a.frames) break;
+            ++frame;
+            if (a.frames > 0 && frame >= a.frames) break;
+        }
+        if (!a.screenshot.empty()) {
+            if (frame == 0) throw EnvironmentError("no frame was presented, so there is no screenshot");
+            write_png(a.screenshot, screenshot_image(win), Encoding::Linear);
         }
     } catch (...) {
         destroy_renderer(right);

@@ -10,11 +10,13 @@ struct ViewArgs {
     std::string scene;                     // .json or .obj; empty = the default scene
     std::string size = "1024x720";         // the window's size
     int frames = 0;                        // 0: until the window is closed; N: draw N frames and exit
-    std::string screenshot;                // with --frames: the last presented picture goes here
+    std::string screenshot;                // the last presented picture, written when the viewer ends
     bool hide_ui = false;                  // no panel and no markers: the picture equals `render`'s
     std::string device;
     std::string shaders;                   // folder watched for hot reload; default: the source tree's
     std::string save = "shadelab-view.json";  // where S writes the scene
+    std::string term = "full";             // the term view to start with
+    std::string split;                     // non-empty: start split, this variant on the right
 };
 
 void add_view_command(CLI::App& app, ViewArgs& args);

@@ -43,6 +43,18 @@ const char* variant_file(Shading s) {
     return "phong";
 }
 
+// Appends glslang's message lines, leaving out its summary line and lines already there: both stages
+// include lighting.glsl, and one mistake there should read once.
+void add_lines(std::string& to, const std::string& from) {
+    std::istringstream in(from);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line.find("compilation errors") != std::string::npos) continue;
+        if (("\n" + to + "\n").find("\n" + line + "\n") != std::string::npos) continue;
+        to += (to.empty() ? "" : "\n") + line;
+    }
+}
+
 } // namespace
 
 ShaderWatch watch_shaders(const fs::path& dir) { return ShaderWatch{dir, snapshot(dir)}; }
@@ -68,7 +80,7 @@ VariantSpirv compile_variant(const fs::path& dir, Shading shading) {
         }
         GlslResult r = compile_glsl(text, path.string(), stage, {dir});
         if (!r.ok()) {
-            out.error += (out.error.empty() ? "" : "\n") + r.error;
+            add_lines(out.error, r.error);
             continue;
         }
         (stage == VK_SHADER_STAGE_VERTEX_BIT ? out.vert : out.frag) = std::move(r.spirv);
