@@ -4,6 +4,7 @@
 # hide: `view --hide-ui` must equal `render` of the same scene and size within 2/255 per channel.
 # split VARIANT: `view --hide-ui --split VARIANT`: left of the middle equals `render` of the scene's
 #       variant, right of it `render --shading VARIANT`.
+# save: `view --hide-ui --save-at-exit`: `render` of the saved scene file equals the view's picture.
 # ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
 #       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
 set -u
@@ -19,6 +20,13 @@ if [ "$mode" = split ]; then
   half=$((w / 2))
   run "$compare" "$out/$name-render-left.png" "$out/$name-view-split.png" --region 0 0 $half "$h" --max-diff 2
   run "$compare" "$out/$name-render-right.png" "$out/$name-view-split.png" --region $half 0 $((w - half)) "$h" --max-diff 2
+  exit 0
+fi
+if [ "$mode" = save ]; then
+  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png" \
+      --save "$out/$name-saved.json" --save-at-exit
+  run "$shadelab" render "$out/$name-saved.json" --size "$size" --output "$out/$name-render-saved.png"
+  run "$compare" "$out/$name-render-saved.png" "$out/$name-view-hide.png" --max-diff 2
   exit 0
 fi
 run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png"

@@ -37,6 +37,7 @@ void add_view_command(CLI::App& app, ViewArgs& a) {
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
     cmd->add_option("--shaders", a.shaders, "Folder of GLSL sources to hot-reload (default: the source tree's shaders/)");
     cmd->add_option("--save", a.save, "Scene file that S writes")->capture_default_str();
+    cmd->add_flag("--save-at-exit", a.save_at_exit, "Also write the scene file when the viewer ends");
     cmd->add_option("--term", a.term, "Start with one term: full | ambient | diffuse | specular")
         ->check(CLI::IsMember({"full", "ambient", "diffuse", "specular"}))
         ->capture_default_str();
@@ -131,6 +132,16 @@ size_t triangle_count(const Renderer& r) {
     size_t n = 0;
     for (const PreparedObject& o : r.scene.objects) n += o.mesh.triangle_count();
     return n;
+}
+
+// Writes the live scene; returns the line that says how to render it. The term view and the split are
+// settings of the viewer, not of the scene, and the size is the window's.
+std::string save_scene(const fs::path& path, const ViewState& st, VkExtent2D extent) {
+    write_scene(path, st.scene);
+    std::string line = "saved " + path.string() + ": shadelab render " + path.string() + " --size " +
+                       std::to_string(extent.width) + "x" + std::to_string(extent.height);
+    if (st.terms != SHADELAB_TERM_ALL || st.split) line += " (the term view and the split are not saved)";
+    return line;
 }
 
 double seconds() {
@@ -280,12 +291,8 @@ int run_view(const ViewArgs& a) {
                 if (right.ctx) sync_uniforms(right, st);
             }
             if (act.save) {
-                const fs::path path = a.save;
                 try {
-                    write_scene(path, st.scene);
-                    st.status = "saved " + path.string() + ": shadelab render " + path.string() + " --size " +
-                                std::to_string(extent.width) + "x" + std::to_string(extent.height);
-                    if (st.terms != SHADELAB_TERM_ALL || st.split) st.status += " (the term view and split are not scene settings)";
+                    st.status = save_scene(a.save, st, extent);
                 } catch (const std::exception& e) {
                     st.status = e.what();
                 }
@@ -316,6 +323,7 @@ int run_view(const ViewArgs& a) {
             ++frame;
             if (a.frames > 0 && frame >= a.frames) break;
         }
+        if (a.save_at_exit) std::fprintf(stderr, "shadelab: %s\n", save_scene(a.save, st, extent).c_str());
         if (!a.screenshot.empty()) {
             if (frame == 0) throw EnvironmentError("no frame was presented, so there is no screenshot");
             write_png(a.screenshot, screenshot_image(win), Encoding::Linear);

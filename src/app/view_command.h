@@ -15,6 +15,7 @@ struct ViewArgs {
     std::string device;
     std::string shaders;                   // folder watched for hot reload; default: the source tree's
     std::string save = "shadelab-view.json";  // where S writes the scene
+    bool save_at_exit = false;             // also write it when the viewer ends (scripted runs)
     std::string term = "full";             // the term view to start with
     std::string split;                     // non-empty: start split, this variant on the right
 };

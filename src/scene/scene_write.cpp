@@ -38,6 +38,36 @@ json mesh(const MeshSpec& m) {
     return {};
 }
 
+// nlohmann's pretty print puts every number of an array on its own line; a scene file is read and
+// edited by people, so arrays of numbers go on one line, as in scenes/default.json.
+std::string one_line_arrays(const std::string& text) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '[') {
+            const size_t end = text.find_first_of("[]{}\"", i + 1);
+            if (end != std::string::npos && text[end] == ']') {
+                out += '[';
+                bool space = false;
+                for (size_t k = i + 1; k < end; ++k) {
+                    const char c = text[k];
+                    if (c == ' ' || c == '\n') {
+                        space = true;
+                        continue;
+                    }
+                    if (space && out.back() == ',') out += ' ';
+                    space = false;
+                    out += c;
+                }
+                out += ']';
+                i = end;
+                continue;
+            }
+        }
+        out += text[i];
+    }
+    return out;
+}
+
 } // namespace
 
 std::string scene_to_json(const Scene& s) {
@@ -71,7 +101,7 @@ std::string scene_to_json(const Scene& s) {
                                      {"shininess", o.material.shininess}}}});
     }
     // nlohmann writes doubles with enough digits to read back exactly.
-    return root.dump(2) + "\n";
+    return one_line_arrays(root.dump(2)) + "\n";
 }
 
 void write_scene(const std::filesystem::path& path, const Scene& scene) {
