@@ -32,7 +32,8 @@ shadelab_add_shaders(shadelab_shaders
   MODULES
     flat.vert flat.frag flat.frag:WRITE_ID
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
-    phong.vert phong.frag phong.frag:WRITE_ID)
+    phong.vert phong.frag phong.frag:WRITE_ID
+    edges.vert edges.frag)  # the viewer's wireframe overlay
 
 add_library(shadelab_core STATIC
   src/scene/scene.cpp
@@ -66,6 +67,7 @@ shadelab_warnings(shadelab_core)
 # `shadelab view`: the window, swapchain and ImGui overlay around the shared frame.
 add_library(shadelab_view STATIC
   src/gpu/swapchain.cpp
+  src/gpu/edges.cpp
   src/gpu/imgui_overlay.cpp
   src/app/view_window.cpp
   src/app/view_ui.cpp

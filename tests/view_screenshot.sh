@@ -5,6 +5,8 @@
 # split VARIANT: `view --hide-ui --split VARIANT`: left of the middle equals `render` of the scene's
 #       variant, right of it `render --shading VARIANT`.
 # save: `view --hide-ui --save-at-exit`: `render` of the saved scene file equals the view's picture.
+# edges: `view --hide-ui --edges` differs from `render` (the lines are drawn) but not in the corners
+#       (the background); and draws without validation messages.
 # ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
 #       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
 set -u
@@ -30,6 +32,12 @@ if [ "$mode" = save ]; then
   exit 0
 fi
 run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png"
+if [ "$mode" = edges ]; then
+  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --edges --size "$size" --screenshot "$out/$name-view-edges.png"
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-edges.png" --expect-differ
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-edges.png" --region 0 0 16 16 --max-diff 0
+  exit 0
+fi
 if [ "$mode" = hide ]; then
   run "$shadelab" render "$@" --size "$size" --output "$out/$name-render.png"
   run "$compare" "$out/$name-render.png" "$out/$name-view-hide.png" --max-diff 2

@@ -23,6 +23,8 @@ view_test(split_flat_phong split 160x120 flat ${CMAKE_SOURCE_DIR}/scenes/highlig
 # Saved settings: render of the file the viewer saved draws the viewer's picture (an OBJ, framed).
 view_test(saved_scene_renders_the_same save 128x96 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
 view_test(saved_scene_two_lights save 128x96 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
+# Show edges: the wireframe overlay draws, over the object only.
+view_test(edges_torus edges 160x120 ${CMAKE_SOURCE_DIR}/scenes/torus.json)
 # With the panel: drawn where it is, the scene untouched elsewhere, and no validation message.
 view_test(ui_panel ui 480x360)
 

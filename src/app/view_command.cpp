@@ -17,6 +17,7 @@
 #include "app/view_reload.h"
 #include "app/view_ui.h"
 #include "app/view_window.h"
+#include "gpu/edges.h"
 #include "scene/scene_json.h"
 #include "scene/scene_write.h"
 #include "util/error.h"
@@ -41,6 +42,7 @@ void add_view_command(CLI::App& app, ViewArgs& a) {
     cmd->add_option("--term", a.term, "Start with one term: full | ambient | diffuse | specular")
         ->check(CLI::IsMember({"full", "ambient", "diffuse", "specular"}))
         ->capture_default_str();
+    cmd->add_flag("--edges", a.edges, "Start with the edges overlay on");
     cmd->add_option("--split", a.split, "Start in split view with this variant right of the divider");
 }
 
@@ -128,6 +130,28 @@ void sync_uniforms(Renderer& r, const ViewState& st) {
     update_uniforms(r);
 }
 
+// The edges overlay's pipeline for a renderer's vertex layout, or none when it is off.
+struct Edges {
+    VkPipeline left = VK_NULL_HANDLE, right = VK_NULL_HANDLE;
+};
+void destroy_edges(const Context& ctx, Edges& e) {
+    if (e.left) vkDestroyPipeline(ctx.device, e.left, nullptr);
+    if (e.right) vkDestroyPipeline(ctx.device, e.right, nullptr);
+    e = Edges{};
+}
+Edges build_edges(const Context& ctx, const ViewState& st, const Renderer& left, const Renderer& right) {
+    Edges e;
+    if (!st.edges || !st.edges_supported) return e;
+    e.left = create_edges_pipeline(ctx, left.layout, left.options.shading == Shading::Flat);
+    try {
+        if (right.ctx) e.right = create_edges_pipeline(ctx, right.layout, right.options.shading == Shading::Flat);
+    } catch (...) {
+        destroy_edges(ctx, e);
+        throw;
+    }
+    return e;
+}
+
 size_t triangle_count(const Renderer& r) {
     size_t n = 0;
     for (const PreparedObject& o : r.scene.objects) n += o.mesh.triangle_count();
@@ -207,9 +231,12 @@ int run_view(const ViewArgs& a) {
 
     ViewWindow win = create_view_window(width, height, a.device, validation_from_env());
     Renderer left, right;
+    Edges edges;
     int screenshots = 0;
     try {
         st.device = win.ctx.properties.deviceName;
+        st.edges_supported = edges_supported(win.ctx);
+        st.edges = a.edges && st.edges_supported;
         VkExtent2D extent = win.composite.extent;
         RenderOptions options;
         options.width = extent.width;
@@ -218,6 +245,7 @@ int run_view(const ViewArgs& a) {
         options.terms = st.terms;
         left = create_renderer(win.ctx, std::move(prepared), options);
         if (st.split) right = build_renderer(win.ctx, st, st.right, extent, reload);
+        edges = build_edges(win.ctx, st, left, right);
         st.triangles = triangle_count(left);
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
@@ -276,10 +304,20 @@ int run_view(const ViewArgs& a) {
                         destroy_renderer(l);
                         throw;
                     }
+                    Edges e;
+                    try {
+                        e = build_edges(win.ctx, st, l, r);
+                    } catch (...) {
+                        destroy_renderer(r);
+                        destroy_renderer(l);
+                        throw;
+                    }
+                    destroy_edges(win.ctx, edges);
                     destroy_renderer(left);
                     destroy_renderer(right);
                     left = std::move(l);
                     right = std::move(r);
+                    edges = e;
                     st.triangles = triangle_count(left);
                 } catch (const std::exception& e) {
                     st.status = e.what();
@@ -302,6 +340,8 @@ int run_view(const ViewArgs& a) {
             f.left = &left;
             f.right = st.split && right.ctx ? &right : nullptr;
             f.divider = st.divider;
+            f.edges_left = edges.left;
+            f.edges_right = f.right ? edges.right : VK_NULL_HANDLE;
             f.ui = a.hide_ui ? nullptr : ImGui::GetDrawData();
             // With --screenshot every frame keeps its copy, and the last one presented is written at the
             // end, however the loop ends (--frames, Esc, the window closed, SIGTERM).
@@ -329,11 +369,15 @@ int run_view(const ViewArgs& a) {
             write_png(a.screenshot, screenshot_image(win), Encoding::Linear);
         }
     } catch (...) {
+        vkDeviceWaitIdle(win.ctx.device);
+        destroy_edges(win.ctx, edges);
         destroy_renderer(right);
         destroy_renderer(left);
         destroy_view_window(win);
         throw;
     }
+    vkDeviceWaitIdle(win.ctx.device);
+    destroy_edges(win.ctx, edges);
     destroy_renderer(right);
     destroy_renderer(left);
     destroy_view_window(win);

@@ -18,6 +18,7 @@ struct ViewArgs {
     bool save_at_exit = false;             // also write it when the viewer ends (scripted runs)
     std::string term = "full";             // the term view to start with
     std::string split;                     // non-empty: start split, this variant on the right
+    bool edges = false;                    // start with the edges overlay on
 };
 
 void add_view_command(CLI::App& app, ViewArgs& args);

@@ -164,6 +164,12 @@ PanelActions draw_panel(ViewState& st) {
             st.terms = bits[term];
             a.rebuild = true;
         }
+        if (st.edges_supported) {
+            if (ImGui::Checkbox("show edges", &st.edges)) a.rebuild = true;
+        } else {
+            ImGui::TextDisabled("show edges: the device lacks fillModeNonSolid");
+        }
+        ImGui::SameLine();
         if (ImGui::Checkbox("split view", &st.split)) a.rebuild = true;
         if (st.split) {
             a.rebuild |= shading_combo("right of divider", st.right);

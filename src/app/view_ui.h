@@ -17,6 +17,8 @@ struct ViewState {
     Camera home;    // the camera R returns to
     uint32_t terms = SHADELAB_TERM_ALL;  // SHADELAB_TERM_ALL or exactly one term
     bool split = false;
+    bool edges = false;              // the wireframe overlay
+    bool edges_supported = true;     // fillModeNonSolid
     Shading right = Shading::Phong;  // the variant right of the divider
     float divider = 0.5f;            // fraction of the width
     int object = 0;                  // the object the material and mesh controls edit

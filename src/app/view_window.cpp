@@ -7,6 +7,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "gpu/edges.h"
 #include "util/error.h"
 
 namespace shadelab {
@@ -143,9 +144,12 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
     // The one rendering path: the same record_frame as `shadelab render`, into the same float target.
     const Renderer& left = *f.left;
     record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), left.queries);
-    if (f.right)
+    if (f.edges_left) record_edges(cmd, left.target, left.gpu, left.layout, f.edges_left);
+    if (f.right) {
         record_frame(cmd, f.right->target, f.right->gpu, f.right->layout, f.right->pipeline,
                      glm::vec3(f.right->scene.scene.background), f.right->queries);
+        if (f.edges_right) record_edges(cmd, f.right->target, f.right->gpu, f.right->layout, f.edges_right);
+    }
 
     const VkExtent2D e = w.composite.extent;
     transition_image(cmd, w.composite.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

@@ -47,6 +47,8 @@ struct ViewFrame {
     const Renderer* left = nullptr;   // required: drawn over the whole width, or left of the divider
     const Renderer* right = nullptr;  // split view: drawn right of the divider
     float divider = 0.5f;             // fraction of the width
+    VkPipeline edges_left = VK_NULL_HANDLE;   // "show edges": gpu/edges.h pipelines for each side, or none
+    VkPipeline edges_right = VK_NULL_HANDLE;
     ImDrawData* ui = nullptr;         // nullptr: no overlay pass at all (--hide-ui)
     bool screenshot = false;          // also copy the composite to w.screenshot
 };
