@@ -7,6 +7,7 @@
 # save: `view --hide-ui --save-at-exit`: `render` of the saved scene file equals the view's picture.
 # edges: `view --hide-ui --edges` differs from `render` (the lines are drawn) but not in the corners
 #       (the background); and draws without validation messages.
+# heat: `view --hide-ui --heat`, likewise: a black background (no difference) and a map on the object.
 # ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
 #       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
 set -u
@@ -32,10 +33,10 @@ if [ "$mode" = save ]; then
   exit 0
 fi
 run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --size "$size" --screenshot "$out/$name-view-hide.png"
-if [ "$mode" = edges ]; then
-  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --edges --size "$size" --screenshot "$out/$name-view-edges.png"
-  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-edges.png" --expect-differ
-  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-edges.png" --region 0 0 16 16 --max-diff 0
+if [ "$mode" = edges ] || [ "$mode" = heat ]; then
+  run "$here/xvfb_run.sh" "$shadelab" view "$@" --frames 3 --hide-ui --$mode --size "$size" --screenshot "$out/$name-view-$mode.png"
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-$mode.png" --expect-differ
+  run "$compare" "$out/$name-view-hide.png" "$out/$name-view-$mode.png" --region 0 0 16 16 --max-diff 0
   exit 0
 fi
 if [ "$mode" = hide ]; then

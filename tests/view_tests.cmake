@@ -25,6 +25,8 @@ view_test(saved_scene_renders_the_same save 128x96 ${CMAKE_CURRENT_SOURCE_DIR}/d
 view_test(saved_scene_two_lights save 128x96 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
 # Show edges: the wireframe overlay draws, over the object only.
 view_test(edges_torus edges 160x120 ${CMAKE_SOURCE_DIR}/scenes/torus.json)
+# The heat map of coarse flat shading against fine Phong: the object lights up, the background stays black.
+view_test(heat_flat heat 160x120 ${CMAKE_SOURCE_DIR}/scenes/highlight.json --shading flat)
 # With the panel: drawn where it is, the scene untouched elsewhere, and no validation message.
 view_test(ui_panel ui 480x360)
 

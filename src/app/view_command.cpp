@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 
 #include "app/render_command.h"
 #include "app/view_camera.h"
+#include "app/view_heatmap.h"
 #include "app/view_reload.h"
 #include "app/view_ui.h"
 #include "app/view_window.h"
@@ -31,6 +33,7 @@ namespace shadelab {
 void add_view_command(CLI::App& app, ViewArgs& a) {
     CLI::App* cmd = app.add_subcommand("view", "Explore a scene live in a window (GLFW + Dear ImGui)");
     cmd->add_option("scene", a.scene, "Scene file (.json) or mesh (.obj); default: the built-in sphere scene");
+    cmd->add_option("--shading", a.shading, "flat | gouraud | phong | blinn-phong (default: the scene's)");
     cmd->add_option("--size", a.size, "Window size WxH")->capture_default_str();
     cmd->add_option("--frames", a.frames, "Draw N frames, then exit (for scripted runs)")->check(CLI::Range(1, 100000));
     cmd->add_option("--screenshot", a.screenshot, "PNG of the last presented frame, written when the viewer ends (F12 writes numbered ones)");
@@ -43,6 +46,7 @@ void add_view_command(CLI::App& app, ViewArgs& a) {
         ->check(CLI::IsMember({"full", "ambient", "diffuse", "specular"}))
         ->capture_default_str();
     cmd->add_flag("--edges", a.edges, "Start with the edges overlay on");
+    cmd->add_flag("--heat", a.heat, "Start with the difference heat map against Phong at high tessellation");
     cmd->add_option("--split", a.split, "Start in split view with this variant right of the divider");
 }
 
@@ -110,11 +114,13 @@ Renderer build_renderer(Context& ctx, const ViewState& st, Shading shading, VkEx
     return create_renderer(ctx, prepare_scene(st.scene), o);
 }
 
-// The target follows the window; the readback buffers are the headless path's and stay unused here.
+// The target follows the window, and so does the colour readback buffer (the heat map reads it).
 void resize_renderer(Renderer& r, VkExtent2D e) {
     vkDeviceWaitIdle(r.ctx->device);
     destroy_target(*r.ctx, r.target);
     r.target = create_target(*r.ctx, e, false);
+    destroy_buffer(*r.ctx, r.color_readback);
+    r.color_readback = create_buffer(*r.ctx, VkDeviceSize(e.width) * e.height * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     r.options.width = e.width;
     r.options.height = e.height;
     update_uniforms(r);
@@ -150,6 +156,45 @@ Edges build_edges(const Context& ctx, const ViewState& st, const Renderer& left,
         throw;
     }
     return e;
+}
+
+// The heat map: the reference renderer (Phong, fine; view_heatmap.h) and the picture's pixels.
+struct Heat {
+    Renderer reference;
+    Buffer pixels;        // RGBA8, the composite's size
+    bool stale = true;    // the scene, the view or the size changed since it was computed
+};
+void destroy_heat(const Context& ctx, Heat& h) {
+    destroy_renderer(h.reference);
+    destroy_buffer(ctx, h.pixels);
+    h = Heat{};
+}
+Heat build_heat(Context& ctx, const ViewState& st, VkExtent2D extent) {
+    Heat h;
+    if (!st.heat) return h;
+    RenderOptions o;
+    o.width = extent.width;
+    o.height = extent.height;
+    o.shading = Shading::Phong;
+    o.terms = st.terms;  // like with like: the term view applies to both
+    h.reference = create_renderer(ctx, prepare_scene(heat_reference_scene(st.scene)), o);
+    try {
+        h.pixels = create_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    } catch (...) {
+        destroy_renderer(h.reference);
+        throw;
+    }
+    return h;
+}
+// Both pictures through the headless path (render_frames, read_back), then the map on the CPU.
+void update_heat(Heat& h, Renderer& left, ViewState& st) {
+    render_frames(left, 1);
+    render_frames(h.reference, 1);
+    const ImageF a = read_back(left).color;
+    const ImageF b = read_back(h.reference).color;
+    const std::vector<uint8_t> bytes = encode_rgba8(difference_heatmap(a, b, st.heat_range, st.heat_largest), Encoding::Linear);
+    std::memcpy(h.pixels.mapped, bytes.data(), std::min(bytes.size(), size_t(h.pixels.size)));
+    h.stale = false;
 }
 
 size_t triangle_count(const Renderer& r) {
@@ -206,6 +251,8 @@ int run_view(const ViewArgs& a) {
     parse_size(a.size, width, height);
     ViewState st;
     PreparedScene prepared = load_prepared(a.scene, st.obj_file);
+    if (!a.shading.empty() && !parse_shading(a.shading, prepared.scene.shading))
+        throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
     st.scene = prepared.scene;
     st.home = st.scene.camera;
 
@@ -232,11 +279,13 @@ int run_view(const ViewArgs& a) {
     ViewWindow win = create_view_window(width, height, a.device, validation_from_env());
     Renderer left, right;
     Edges edges;
+    Heat heat;
     int screenshots = 0;
     try {
         st.device = win.ctx.properties.deviceName;
         st.edges_supported = edges_supported(win.ctx);
         st.edges = a.edges && st.edges_supported;
+        st.heat = a.heat;
         VkExtent2D extent = win.composite.extent;
         RenderOptions options;
         options.width = extent.width;
@@ -246,6 +295,7 @@ int run_view(const ViewArgs& a) {
         left = create_renderer(win.ctx, std::move(prepared), options);
         if (st.split) right = build_renderer(win.ctx, st, st.right, extent, reload);
         edges = build_edges(win.ctx, st, left, right);
+        heat = build_heat(win.ctx, st, extent);
         st.triangles = triangle_count(left);
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
@@ -263,6 +313,12 @@ int run_view(const ViewArgs& a) {
                 extent = win.composite.extent;
                 resize_renderer(left, extent);
                 if (right.ctx) resize_renderer(right, extent);
+                if (heat.reference.ctx) {
+                    resize_renderer(heat.reference, extent);
+                    destroy_buffer(win.ctx, heat.pixels);
+                    heat.pixels = create_buffer(win.ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+                    heat.stale = true;
+                }
                 resize = false;
             }
             st.width = extent.width;
@@ -312,12 +368,23 @@ int run_view(const ViewArgs& a) {
                         destroy_renderer(l);
                         throw;
                     }
+                    Heat h;
+                    try {
+                        h = build_heat(win.ctx, st, extent);
+                    } catch (...) {
+                        destroy_edges(win.ctx, e);
+                        destroy_renderer(r);
+                        destroy_renderer(l);
+                        throw;
+                    }
+                    destroy_heat(win.ctx, heat);
                     destroy_edges(win.ctx, edges);
                     destroy_renderer(left);
                     destroy_renderer(right);
                     left = std::move(l);
                     right = std::move(r);
                     edges = e;
+                    heat = h;
                     st.triangles = triangle_count(left);
                 } catch (const std::exception& e) {
                     st.status = e.what();
@@ -327,7 +394,10 @@ int run_view(const ViewArgs& a) {
             if (act.uniforms || moved) {
                 sync_uniforms(left, st);
                 if (right.ctx) sync_uniforms(right, st);
+                if (heat.reference.ctx) sync_uniforms(heat.reference, st);
+                heat.stale = true;
             }
+            if (heat.reference.ctx && heat.stale) update_heat(heat, left, st);
             if (act.save) {
                 try {
                     st.status = save_scene(a.save, st, extent);
@@ -338,7 +408,8 @@ int run_view(const ViewArgs& a) {
 
             ViewFrame f;
             f.left = &left;
-            f.right = st.split && right.ctx ? &right : nullptr;
+            f.right = st.split && right.ctx && !heat.reference.ctx ? &right : nullptr;
+            f.picture = heat.reference.ctx ? &heat.pixels : nullptr;
             f.divider = st.divider;
             f.edges_left = edges.left;
             f.edges_right = f.right ? edges.right : VK_NULL_HANDLE;
@@ -370,6 +441,7 @@ int run_view(const ViewArgs& a) {
         }
     } catch (...) {
         vkDeviceWaitIdle(win.ctx.device);
+        destroy_heat(win.ctx, heat);
         destroy_edges(win.ctx, edges);
         destroy_renderer(right);
         destroy_renderer(left);
@@ -377,6 +449,7 @@ int run_view(const ViewArgs& a) {
         throw;
     }
     vkDeviceWaitIdle(win.ctx.device);
+    destroy_heat(win.ctx, heat);
     destroy_edges(win.ctx, edges);
     destroy_renderer(right);
     destroy_renderer(left);

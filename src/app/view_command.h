@@ -8,6 +8,7 @@ namespace shadelab {
 
 struct ViewArgs {
     std::string scene;                     // .json or .obj; empty = the default scene
+    std::string shading;                   // overrides the scene's variant, as for render
     std::string size = "1024x720";         // the window's size
     int frames = 0;                        // 0: until the window is closed; N: draw N frames and exit
     std::string screenshot;                // the last presented picture, written when the viewer ends
@@ -19,6 +20,7 @@ struct ViewArgs {
     std::string term = "full";             // the term view to start with
     std::string split;                     // non-empty: start split, this variant on the right
     bool edges = false;                    // start with the edges overlay on
+    bool heat = false;                     // start with the heat map on
 };
 
 void add_view_command(CLI::App& app, ViewArgs& args);

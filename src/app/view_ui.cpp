@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/view_camera.h"
+#include "app/view_heatmap.h"
 
 namespace shadelab {
 namespace {
@@ -175,6 +176,11 @@ PanelActions draw_panel(ViewState& st) {
             a.rebuild |= shading_combo("right of divider", st.right);
             ImGui::SliderFloat("divider", &st.divider, 0.0f, 1.0f);
         }
+        if (ImGui::Checkbox("heat map: |variant - Phong, fine|", &st.heat)) a.rebuild = true;
+        if (st.heat) {
+            a.uniforms |= ImGui::SliderFloat("bar top", &st.heat_range, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+            ImGui::Text("largest difference %.4f (%.1f/255)", st.heat_largest, st.heat_largest * 255.0f);
+        }
         a.uniforms |= edit_colour("background", st.scene.background);
     }
     lights_section(st, a);
@@ -200,7 +206,26 @@ bool draw_view_overlays(ViewState& st) {
     const double w = st.width, h = st.height;
     bool moved = false;
 
-    if (st.split) {
+    if (st.heat) {
+        // The colour bar, top = heat_range, along the right edge.
+        const float x1 = float(w) - 12, x0 = x1 - 16, y0 = 40, y1 = std::max(float(h) - 40, y0 + 20);
+        const int steps = 32;
+        for (int i = 0; i < steps; ++i) {
+            const float t0 = float(i) / steps, t1 = float(i + 1) / steps;
+            auto col = [](float t) {
+                const glm::vec3 c = heat_colour(t);
+                return IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), 255);
+            };
+            const float ya = y1 - (y1 - y0) * t1, yb = y1 - (y1 - y0) * t0;
+            draw->AddRectFilledMultiColor(ImVec2(x0, ya), ImVec2(x1, yb), col(t1), col(t1), col(t0), col(t0));
+        }
+        draw->AddRect(ImVec2(x0, y0), ImVec2(x1, y1), IM_COL32(255, 255, 255, 200));
+        char label[32];
+        std::snprintf(label, sizeof label, "%.3f", st.heat_range);
+        draw->AddText(ImVec2(x0 - 44, y0 - 6), IM_COL32(255, 255, 255, 255), label);
+        draw->AddText(ImVec2(x0 - 12, y1 - 6), IM_COL32(255, 255, 255, 255), "0");
+    }
+    if (st.split && !st.heat) {
         const float x = st.divider * float(w);
         draw->AddLine(ImVec2(x, 0), ImVec2(x, float(h)), IM_COL32(255, 255, 255, 160), 2.0f);
         if (!io.WantCaptureMouse && ImGui::IsMouseClicked(0) && std::fabs(io.MousePos.x - x) < 6) st.dragging_divider = true;

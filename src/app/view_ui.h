@@ -18,6 +18,9 @@ struct ViewState {
     uint32_t terms = SHADELAB_TERM_ALL;  // SHADELAB_TERM_ALL or exactly one term
     bool split = false;
     bool edges = false;              // the wireframe overlay
+    bool heat = false;               // the difference heat map against the fine Phong reference
+    float heat_range = 0.1f;         // the difference at the top of the colour bar
+    float heat_largest = 0;          // the largest difference in the last heat map
     bool edges_supported = true;     // fillModeNonSolid
     Shading right = Shading::Phong;  // the variant right of the divider
     float divider = 0.5f;            // fraction of the width

@@ -143,27 +143,36 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
 
     // The one rendering path: the same record_frame as `shadelab render`, into the same float target.
     const Renderer& left = *f.left;
-    record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), left.queries);
-    if (f.edges_left) record_edges(cmd, left.target, left.gpu, left.layout, f.edges_left);
-    if (f.right) {
-        record_frame(cmd, f.right->target, f.right->gpu, f.right->layout, f.right->pipeline,
-                     glm::vec3(f.right->scene.scene.background), f.right->queries);
-        if (f.edges_right) record_edges(cmd, f.right->target, f.right->gpu, f.right->layout, f.edges_right);
+    const VkExtent2D e = w.composite.extent;
+    if (!f.picture) {
+        record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), left.queries);
+        if (f.edges_left) record_edges(cmd, left.target, left.gpu, left.layout, f.edges_left);
+        if (f.right) {
+            record_frame(cmd, f.right->target, f.right->gpu, f.right->layout, f.right->pipeline,
+                         glm::vec3(f.right->scene.scene.background), f.right->queries);
+            if (f.edges_right) record_edges(cmd, f.right->target, f.right->gpu, f.right->layout, f.edges_right);
+        }
     }
 
-    const VkExtent2D e = w.composite.extent;
     transition_image(cmd, w.composite.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    const int32_t split = f.right ? int32_t(std::lround(double(f.divider) * e.width)) : int32_t(e.width);
-    if (split > 0) {
-        VkImageBlit b = full_blit(e, 0, split);
-        vkCmdBlitImage(cmd, left.target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, w.composite.image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &b, VK_FILTER_NEAREST);
-    }
-    if (f.right && split < int32_t(e.width)) {
-        VkImageBlit b = full_blit(e, split, int32_t(e.width));
-        vkCmdBlitImage(cmd, f.right->target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, w.composite.image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &b, VK_FILTER_NEAREST);
+    if (f.picture) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {e.width, e.height, 1};
+        vkCmdCopyBufferToImage(cmd, f.picture->buffer, w.composite.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    } else {
+        const int32_t split = f.right ? int32_t(std::lround(double(f.divider) * e.width)) : int32_t(e.width);
+        if (split > 0) {
+            VkImageBlit b = full_blit(e, 0, split);
+            vkCmdBlitImage(cmd, left.target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, w.composite.image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &b, VK_FILTER_NEAREST);
+        }
+        if (f.right && split < int32_t(e.width)) {
+            VkImageBlit b = full_blit(e, split, int32_t(e.width));
+            vkCmdBlitImage(cmd, f.right->target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, w.composite.image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &b, VK_FILTER_NEAREST);
+        }
     }
     if (f.ui) {
         transition_image(cmd, w.composite.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

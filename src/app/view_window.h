@@ -49,6 +49,7 @@ struct ViewFrame {
     float divider = 0.5f;             // fraction of the width
     VkPipeline edges_left = VK_NULL_HANDLE;   // "show edges": gpu/edges.h pipelines for each side, or none
     VkPipeline edges_right = VK_NULL_HANDLE;
+    const Buffer* picture = nullptr;  // instead of the renderers: RGBA8 pixels of the composite's size (the heat map)
     ImDrawData* ui = nullptr;         // nullptr: no overlay pass at all (--hide-ui)
     bool screenshot = false;          // also copy the composite to w.screenshot
 };
@@ -60,7 +61,7 @@ struct FrameStats {
     bool presented = false;
 };
 
-// Records both record_frame calls and the composite, submits, presents and waits for the frame.
+// Records both record_frame calls (or copies `picture`) and the composite, submits, presents and waits for the frame.
 // The renderers' targets must have the composite's extent.
 FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& frame);
 
