@@ -41,3 +41,12 @@ add_test(NAME view.hot_reload_survives_broken_shader
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_reload.sh
                  $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${CMAKE_SOURCE_DIR}/shaders ${VIEW_OUT})
 set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+
+# Resizing: the window is resized twice while the viewer runs; its last picture is render's at the new size.
+find_package(X11 REQUIRED)
+add_executable(x11_resize x11_resize.cpp)
+target_link_libraries(x11_resize PRIVATE X11::X11)
+add_test(NAME view.resize
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_resize.sh
+                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_resize> ${VIEW_OUT})
+set_tests_properties(view.resize PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)

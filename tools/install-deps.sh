@@ -7,7 +7,7 @@ packages="
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-  xvfb
+  xvfb libx11-dev
   libgtest-dev
 "
 missing=""
