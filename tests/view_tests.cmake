@@ -44,9 +44,16 @@ set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONME
 
 # Resizing: the window is resized twice while the viewer runs; its last picture is render's at the new size.
 find_package(X11 REQUIRED)
-add_executable(x11_resize x11_resize.cpp)
-target_link_libraries(x11_resize PRIVATE X11::X11)
+add_executable(x11_input x11_input.cpp)
+target_link_libraries(x11_input PRIVATE X11::X11)
 add_test(NAME view.resize
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_resize.sh
-                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_resize> ${VIEW_OUT})
+                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input> ${VIEW_OUT})
 set_tests_properties(view.resize PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+
+# Mouse and keys: orbit, zoom, pan, S, F12 and Esc, checked through the saved scene and the screenshot.
+add_test(NAME view.mouse_and_keys
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_input.sh
+                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/view_input.json ${VIEW_OUT})
+set_tests_properties(view.mouse_and_keys PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
