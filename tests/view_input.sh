@@ -1,19 +1,19 @@
 #!/bin/sh
 # The viewer driven by mouse and keys, as a person would. Run under xvfb_run.sh:
-#   view_input.sh SHADELAB PNG_COMPARE X11_INPUT SCENE OUT_DIR
-# Orbit (left drag), zoom (wheel) and pan (right drag) outside the panel, then S (save), F12
-# (screenshot) and Esc (quit). The viewer must exit 0 without validation messages, the saved camera
-# must have moved, and `render` of the saved file must match the F12 picture right of the panel.
+#   view_input.sh SHADELAB PNG_COMPARE X11_INPUT SCENE OUT_DIR NAME 'UNCHANGED TEXT' STEP...
+# Runs the x11_input STEPs (drags, scrolls outside the panel), then S (save), F12 (screenshot) and
+# Esc (quit). The viewer must exit 0 without validation messages, the saved scene must no longer
+# contain UNCHANGED TEXT (what the steps should have changed), and `render` of the saved file must
+# match the F12 picture right of the panel and below the light markers (x >= 350, y >= 170).
 set -u
-shadelab=$1; compare=$2; input=$3; scene=$4; out=$5
-dir="$out/view-input"
+shadelab=$1; compare=$2; input=$3; scene=$4; out=$5; name=$6; unchanged=$7; shift 7
+dir="$out/$name"
 rm -rf "$dir"; mkdir -p "$dir"
 cd "$dir" || exit 1
 "$shadelab" view "$scene" --size 480x360 --save "$dir/saved.json" 2>"$dir/stderr" &
 vpid=$!
 trap 'kill "$vpid" 2>/dev/null' EXIT
-"$input" "shadelab view" drag 1 400 180 460 200 scroll 2 420 180 drag 3 420 300 440 310 wait 200 \
-    key s wait 200 key F12 wait 300 key Escape || exit 1
+"$input" "shadelab view" "$@" wait 200 key s wait 200 key F12 wait 300 key Escape || exit 1
 i=0
 while kill -0 "$vpid" 2>/dev/null; do
   [ $i -lt 200 ] || { echo "Esc did not end the viewer"; exit 1; }
@@ -23,6 +23,6 @@ wait "$vpid"; rc=$?
 [ $rc = 0 ] || { echo "viewer exit code $rc"; cat "$dir/stderr"; exit 1; }
 [ -f "$dir/saved.json" ] || { echo "S did not save the scene"; exit 1; }
 [ -f "$dir/shadelab-view-1.png" ] || { echo "F12 did not write shadelab-view-1.png"; exit 1; }
-if grep -q '"eye": \[0.0, 0.0, 3.0\]' "$dir/saved.json"; then echo "the camera did not move"; exit 1; fi
+if grep -q -F -- "$unchanged" "$dir/saved.json"; then echo "still in the saved scene: $unchanged"; exit 1; fi
 "$shadelab" render "$dir/saved.json" --size 480x360 --output "$dir/render-saved.png" || exit 1
-"$compare" "$dir/render-saved.png" "$dir/shadelab-view-1.png" --region 350 0 130 360 --max-diff 2
+"$compare" "$dir/render-saved.png" "$dir/shadelab-view-1.png" --region 350 170 130 190 --max-diff 2

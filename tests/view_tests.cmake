@@ -51,9 +51,16 @@ add_test(NAME view.resize
                  $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input> ${VIEW_OUT})
 set_tests_properties(view.resize PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
 
-# Mouse and keys: orbit, zoom, pan, S, F12 and Esc, checked through the saved scene and the screenshot.
-add_test(NAME view.mouse_and_keys
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_input.sh
-                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/view_input.json ${VIEW_OUT})
-set_tests_properties(view.mouse_and_keys PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+# Mouse and keys: orbit, zoom, pan, S, F12 and Esc, checked through the saved scene and the screenshot;
+# and a point light dragged by its marker.
+function(view_input_test name scene unchanged)
+  add_test(NAME view.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_input.sh
+                   $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/${scene} ${VIEW_OUT} view-${name} ${unchanged} ${ARGN})
+  set_tests_properties(view.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+endfunction()
+view_input_test(mouse_and_keys view_input.json "\"eye\": [0.0, 0.0, 3.0]"
+                drag 1 400 180 460 200 scroll 2 420 180 drag 3 420 300 440 310)
+# The light at (0.5, 0.2, 1.6) shows at pixel (395, 118) of 480x360 from the default camera.
+view_input_test(drag_light view_light.json "\"position\": [0.5, 0.2, 1.6]" drag 1 395 118 440 150)
