@@ -55,7 +55,8 @@ add_library(shadelab_core STATIC
   src/app/render_command.cpp
   src/scene/scene_write.cpp
   src/app/view_camera.cpp
-  src/app/view_reload.cpp)
+  src/app/view_reload.cpp
+  src/app/view_heatmap.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_core
@@ -71,7 +72,6 @@ add_library(shadelab_view STATIC
   src/gpu/imgui_overlay.cpp
   src/app/view_window.cpp
   src/app/view_ui.cpp
-  src/app/view_heatmap.cpp
   src/app/view_command.cpp)
 target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
 # Hot reload watches the source tree's shaders/ by default (--shaders overrides).

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "app/view_camera.h"
+#include "app/view_heatmap.h"
 #include "app/view_reload.h"
 #include "gpu/glsl_compiler.h"
 #include "scene/scene_json.h"
@@ -254,6 +255,43 @@ TEST(HotReload, NoticesAChangeAndABrokenShaderIsAMessage) {
 TEST(HotReload, AMissingFolderNeverChanges) {
     ShaderWatch w = watch_shaders("/nonexistent/shadelab-shaders");
     EXPECT_FALSE(shaders_changed(w));
+}
+
+TEST(HeatMap, EqualPixelsAreBlackAndTheScaleSaturates) {
+    EXPECT_EQ(heat_colour(0), glm::vec3(0));
+    EXPECT_EQ(heat_colour(-1), glm::vec3(0));
+    EXPECT_EQ(heat_colour(1), glm::vec3(1));
+    EXPECT_EQ(heat_colour(7), glm::vec3(1));
+    // Brighter as the difference grows.
+    float last = -1;
+    for (int i = 0; i <= 20; ++i) {
+        const glm::vec3 c = heat_colour(float(i) / 20);
+        const float luma = 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+        EXPECT_GE(luma, last) << i;
+        last = luma;
+    }
+    ImageF a(2, 1, glm::vec4(0.5f, 0.5f, 0.5f, 1)), b = a;
+    b.at(1, 0).g = 0.55f;
+    float largest = 0;
+    const ImageF m = difference_heatmap(a, b, 0.1f, largest);
+    EXPECT_NEAR(largest, 0.05f, 1e-6f);
+    EXPECT_EQ(glm::vec3(m.at(0, 0)), glm::vec3(0));
+    const glm::vec3 half = heat_colour(0.5f);
+    EXPECT_NEAR(m.at(1, 0).r, half.r, 1e-5f);
+    EXPECT_NEAR(m.at(1, 0).g, half.g, 1e-5f);
+}
+
+TEST(HeatMap, ReferenceIsPhongFinerWithAnalyticNormals) {
+    Scene s = busy_scene();
+    const Scene r = heat_reference_scene(s);
+    EXPECT_EQ(r.shading, Shading::Phong);
+    EXPECT_GE(r.objects[0].mesh.segments, 256);  // sphere 17 x 9
+    EXPECT_GE(r.objects[0].mesh.rings, 128);
+    EXPECT_EQ(r.objects[0].normals, NormalMode::Mesh);
+    EXPECT_EQ(r.objects[2].mesh.subdivisions, 4);  // icosphere 2 -> 4
+    EXPECT_EQ(r.objects[5].normals, NormalMode::Uniform);  // an OBJ keeps what it has
+    EXPECT_EQ(describe(Scene{r.camera, r.background, s.shading, r.lights, s.objects}).substr(0, 200),
+              describe(s).substr(0, 200));  // camera, background and lights unchanged
 }
 
 } // namespace
