@@ -72,6 +72,7 @@ add_library(shadelab_view STATIC
   src/gpu/imgui_overlay.cpp
   src/app/view_window.cpp
   src/app/view_ui.cpp
+  src/app/view_renderers.cpp
   src/app/view_command.cpp)
 target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
 # Hot reload watches the source tree's shaders/ by default (--shaders overrides).

@@ -2,11 +2,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstring>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -15,8 +14,8 @@
 
 #include "app/render_command.h"
 #include "app/view_camera.h"
-#include "app/view_heatmap.h"
 #include "app/view_reload.h"
+#include "app/view_renderers.h"
 #include "app/view_ui.h"
 #include "app/view_window.h"
 #include "gpu/edges.h"
@@ -63,26 +62,23 @@ bool validation_from_env() {
     return v && std::string(v) != "0" && std::string(v) != "";
 }
 
-// As `render` opens it, so that the same argument gives the same scene.
-PreparedScene load_prepared(const std::string& path, fs::path& obj_file) {
-    if (path.empty()) return prepare_scene(default_scene());
+// As `render` opens it, so that the same argument gives the same scene (an OBJ framed by prepare_obj).
+Scene load_scene_for_view(const std::string& path, fs::path& obj_file) {
+    if (path.empty()) return default_scene();
     fs::path p(path);
     std::string ext = p.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".obj") {
         obj_file = p;
-        return prepare_obj(p);
+        return prepare_obj(p).scene;
     }
-    return prepare_scene(load_scene(p));
+    return load_scene(p);
 }
-
-// Index of a variant's shader files in the hot-reload cache: Blinn-Phong shares Phong's.
-int variant_slot(Shading s) { return s == Shading::Flat ? 0 : s == Shading::Gouraud ? 1 : 2; }
 
 struct Reload {
     ShaderWatch watch;
-    bool active = false;                // a file changed since the start: compile from disk from now on
-    std::map<int, VariantSpirv> good;   // the last good compile of each variant's shaders
+    bool active = false;    // a file changed since the start: compile from disk from now on
+    ShaderOverrides good;   // the last good compile of each variant's shaders
     double next_poll = 0;
 };
 
@@ -99,108 +95,6 @@ void refresh_variant(Reload& r, ViewState& st, Shading s) {
         st.shader_error = v.error;
         std::fprintf(stderr, "shadelab: shader error (the last good pipeline keeps drawing):\n%s\n", v.error.c_str());
     }
-}
-
-Renderer build_renderer(Context& ctx, const ViewState& st, Shading shading, VkExtent2D extent, const Reload& reload) {
-    RenderOptions o;
-    o.width = extent.width;
-    o.height = extent.height;
-    o.shading = shading;
-    o.terms = st.terms;
-    if (auto it = reload.good.find(variant_slot(shading)); it != reload.good.end()) {
-        o.vert_spirv = it->second.vert;
-        o.frag_spirv = it->second.frag;
-    }
-    return create_renderer(ctx, prepare_scene(st.scene), o);
-}
-
-// The target follows the window, and so does the colour readback buffer (the heat map reads it).
-void resize_renderer(Renderer& r, VkExtent2D e) {
-    vkDeviceWaitIdle(r.ctx->device);
-    destroy_target(*r.ctx, r.target);
-    r.target = create_target(*r.ctx, e, false);
-    destroy_buffer(*r.ctx, r.color_readback);
-    r.color_readback = create_buffer(*r.ctx, VkDeviceSize(e.width) * e.height * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    r.options.width = e.width;
-    r.options.height = e.height;
-    update_uniforms(r);
-}
-
-// The live scene's camera, lights, background and materials into a renderer built from it.
-void sync_uniforms(Renderer& r, const ViewState& st) {
-    r.scene.scene.camera = st.scene.camera;
-    r.scene.scene.lights = st.scene.lights;
-    r.scene.scene.background = st.scene.background;
-    for (size_t i = 0; i < r.scene.objects.size() && i < st.scene.objects.size(); ++i)
-        r.scene.objects[i].material = st.scene.objects[i].material;
-    update_uniforms(r);
-}
-
-// The edges overlay's pipeline for a renderer's vertex layout, or none when it is off.
-struct Edges {
-    VkPipeline left = VK_NULL_HANDLE, right = VK_NULL_HANDLE;
-};
-void destroy_edges(const Context& ctx, Edges& e) {
-    if (e.left) vkDestroyPipeline(ctx.device, e.left, nullptr);
-    if (e.right) vkDestroyPipeline(ctx.device, e.right, nullptr);
-    e = Edges{};
-}
-Edges build_edges(const Context& ctx, const ViewState& st, const Renderer& left, const Renderer& right) {
-    Edges e;
-    if (!st.edges || !st.edges_supported) return e;
-    e.left = create_edges_pipeline(ctx, left.layout, left.options.shading == Shading::Flat);
-    try {
-        if (right.ctx) e.right = create_edges_pipeline(ctx, right.layout, right.options.shading == Shading::Flat);
-    } catch (...) {
-        destroy_edges(ctx, e);
-        throw;
-    }
-    return e;
-}
-
-// The heat map: the reference renderer (Phong, fine; view_heatmap.h) and the picture's pixels.
-struct Heat {
-    Renderer reference;
-    Buffer pixels;        // RGBA8, the composite's size
-    bool stale = true;    // the scene, the view or the size changed since it was computed
-};
-void destroy_heat(const Context& ctx, Heat& h) {
-    destroy_renderer(h.reference);
-    destroy_buffer(ctx, h.pixels);
-    h = Heat{};
-}
-Heat build_heat(Context& ctx, const ViewState& st, VkExtent2D extent) {
-    Heat h;
-    if (!st.heat) return h;
-    RenderOptions o;
-    o.width = extent.width;
-    o.height = extent.height;
-    o.shading = Shading::Phong;
-    o.terms = st.terms;  // like with like: the term view applies to both
-    h.reference = create_renderer(ctx, prepare_scene(heat_reference_scene(st.scene)), o);
-    try {
-        h.pixels = create_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    } catch (...) {
-        destroy_renderer(h.reference);
-        throw;
-    }
-    return h;
-}
-// Both pictures through the headless path (render_frames, read_back), then the map on the CPU.
-void update_heat(Heat& h, Renderer& left, ViewState& st) {
-    render_frames(left, 1);
-    render_frames(h.reference, 1);
-    const ImageF a = read_back(left).color;
-    const ImageF b = read_back(h.reference).color;
-    const std::vector<uint8_t> bytes = encode_rgba8(difference_heatmap(a, b, st.heat_range, st.heat_largest), Encoding::Linear);
-    std::memcpy(h.pixels.mapped, bytes.data(), std::min(bytes.size(), size_t(h.pixels.size)));
-    h.stale = false;
-}
-
-size_t triangle_count(const Renderer& r) {
-    size_t n = 0;
-    for (const PreparedObject& o : r.scene.objects) n += o.mesh.triangle_count();
-    return n;
 }
 
 // Writes the live scene; returns the line that says how to render it. The term view and the split are
@@ -250,10 +144,9 @@ int run_view(const ViewArgs& a) {
     uint32_t width = 0, height = 0;
     parse_size(a.size, width, height);
     ViewState st;
-    PreparedScene prepared = load_prepared(a.scene, st.obj_file);
-    if (!a.shading.empty() && !parse_shading(a.shading, prepared.scene.shading))
+    st.scene = load_scene_for_view(a.scene, st.obj_file);
+    if (!a.shading.empty() && !parse_shading(a.shading, st.scene.shading))
         throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
-    st.scene = prepared.scene;
     st.home = st.scene.camera;
 
     Reload reload;
@@ -277,9 +170,7 @@ int run_view(const ViewArgs& a) {
     std::signal(SIGTERM, on_stop_signal);
 
     ViewWindow win = create_view_window(width, height, a.device, validation_from_env());
-    Renderer left, right;
-    Edges edges;
-    Heat heat;
+    ViewRenderers views;
     int screenshots = 0;
     try {
         st.device = win.ctx.properties.deviceName;
@@ -287,16 +178,9 @@ int run_view(const ViewArgs& a) {
         st.edges = a.edges && st.edges_supported;
         st.heat = a.heat;
         VkExtent2D extent = win.composite.extent;
-        RenderOptions options;
-        options.width = extent.width;
-        options.height = extent.height;
-        options.shading = st.scene.shading;
-        options.terms = st.terms;
-        left = create_renderer(win.ctx, std::move(prepared), options);
-        if (st.split) right = build_renderer(win.ctx, st, st.right, extent, reload);
-        edges = build_edges(win.ctx, st, left, right);
-        heat = build_heat(win.ctx, st, extent);
-        st.triangles = triangle_count(left);
+        // The same prepare_scene of the same scene as render's, so --hide-ui draws render's picture.
+        views = build_view_renderers(win.ctx, st, extent, reload.good);
+        st.triangles = triangle_count(views.left);
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
         bool resize = false;
@@ -311,14 +195,7 @@ int run_view(const ViewArgs& a) {
             if (resize || fb.width != win.swapchain.extent.width || fb.height != win.swapchain.extent.height) {
                 resize_view_window(win);
                 extent = win.composite.extent;
-                resize_renderer(left, extent);
-                if (right.ctx) resize_renderer(right, extent);
-                if (heat.reference.ctx) {
-                    resize_renderer(heat.reference, extent);
-                    destroy_buffer(win.ctx, heat.pixels);
-                    heat.pixels = create_buffer(win.ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-                    heat.stale = true;
-                }
+                resize_view_renderers(win.ctx, views, extent);
                 resize = false;
             }
             st.width = extent.width;
@@ -350,54 +227,18 @@ int run_view(const ViewArgs& a) {
             if (act.rebuild) {
                 refresh_variant(reload, st, st.scene.shading);
                 if (st.split) refresh_variant(reload, st, st.right);
-                // Build the new ones before dropping the old: a failure keeps the last good picture.
+                // Built before the old ones go: a failure keeps the last good picture.
                 try {
-                    Renderer l = build_renderer(win.ctx, st, st.scene.shading, extent, reload);
-                    Renderer r;
-                    try {
-                        if (st.split) r = build_renderer(win.ctx, st, st.right, extent, reload);
-                    } catch (...) {
-                        destroy_renderer(l);
-                        throw;
-                    }
-                    Edges e;
-                    try {
-                        e = build_edges(win.ctx, st, l, r);
-                    } catch (...) {
-                        destroy_renderer(r);
-                        destroy_renderer(l);
-                        throw;
-                    }
-                    Heat h;
-                    try {
-                        h = build_heat(win.ctx, st, extent);
-                    } catch (...) {
-                        destroy_edges(win.ctx, e);
-                        destroy_renderer(r);
-                        destroy_renderer(l);
-                        throw;
-                    }
-                    destroy_heat(win.ctx, heat);
-                    destroy_edges(win.ctx, edges);
-                    destroy_renderer(left);
-                    destroy_renderer(right);
-                    left = std::move(l);
-                    right = std::move(r);
-                    edges = e;
-                    heat = h;
-                    st.triangles = triangle_count(left);
+                    ViewRenderers fresh = build_view_renderers(win.ctx, st, extent, reload.good);
+                    destroy_view_renderers(win.ctx, views);
+                    views = fresh;
+                    st.triangles = triangle_count(views.left);
                 } catch (const std::exception& e) {
                     st.status = e.what();
                 }
                 moved = false;  // the new renderers already have the live scene
             }
-            if (act.uniforms || moved) {
-                sync_uniforms(left, st);
-                if (right.ctx) sync_uniforms(right, st);
-                if (heat.reference.ctx) sync_uniforms(heat.reference, st);
-                heat.stale = true;
-            }
-            if (heat.reference.ctx && heat.stale) update_heat(heat, left, st);
+            if (act.uniforms || moved) sync_view_uniforms(views, st);
             if (act.save) {
                 try {
                     st.status = save_scene(a.save, st, extent);
@@ -405,14 +246,15 @@ int run_view(const ViewArgs& a) {
                     st.status = e.what();
                 }
             }
+            update_heat_map(views, st);
 
             ViewFrame f;
-            f.left = &left;
-            f.right = st.split && right.ctx && !heat.reference.ctx ? &right : nullptr;
-            f.picture = heat.reference.ctx ? &heat.pixels : nullptr;
+            f.left = &views.left;
+            f.picture = views.reference.ctx ? &views.heat_pixels : nullptr;
+            f.right = st.split && views.right.ctx && !f.picture ? &views.right : nullptr;
             f.divider = st.divider;
-            f.edges_left = edges.left;
-            f.edges_right = f.right ? edges.right : VK_NULL_HANDLE;
+            f.edges_left = views.edges_left;
+            f.edges_right = f.right ? views.edges_right : VK_NULL_HANDLE;
             f.ui = a.hide_ui ? nullptr : ImGui::GetDrawData();
             // With --screenshot every frame keeps its copy, and the last one presented is written at the
             // end, however the loop ends (--frames, Esc, the window closed, SIGTERM).
@@ -440,19 +282,11 @@ int run_view(const ViewArgs& a) {
             write_png(a.screenshot, screenshot_image(win), Encoding::Linear);
         }
     } catch (...) {
-        vkDeviceWaitIdle(win.ctx.device);
-        destroy_heat(win.ctx, heat);
-        destroy_edges(win.ctx, edges);
-        destroy_renderer(right);
-        destroy_renderer(left);
+        destroy_view_renderers(win.ctx, views);
         destroy_view_window(win);
         throw;
     }
-    vkDeviceWaitIdle(win.ctx.device);
-    destroy_heat(win.ctx, heat);
-    destroy_edges(win.ctx, edges);
-    destroy_renderer(right);
-    destroy_renderer(left);
+    destroy_view_renderers(win.ctx, views);
     destroy_view_window(win);
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
