@@ -13,6 +13,15 @@ cd "$dir" || exit 1
 "$shadelab" view "$scene" --size 480x360 --save "$dir/saved.json" 2>"$dir/stderr" &
 vpid=$!
 trap 'kill "$vpid" 2>/dev/null' EXIT
+# Input only once the viewer is in its loop (it says so when it starts watching shaders/), and has
+# drawn a few frames: a click must find the panel and the markers where they will be.
+i=0
+until grep -q "watching" "$dir/stderr"; do
+  kill -0 "$vpid" 2>/dev/null || { echo "viewer exited early"; cat "$dir/stderr"; exit 1; }
+  [ $i -lt 400 ] || { echo "the viewer did not start"; exit 1; }
+  sleep 0.05; i=$((i + 1))
+done
+sleep 0.5
 "$input" "shadelab view" "$@" wait 200 key s wait 200 key F12 wait 300 key Escape || exit 1
 i=0
 while kill -0 "$vpid" 2>/dev/null; do

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
             move(d, w, x0, y0);
             pause(100);
             button(d, w, true, b, x0, y0);
-            pause(100);
+            pause(200);  // the press is seen at the start point before the pointer moves
             for (int s = 1; s <= 10; ++s) {
                 move(d, w, x0 + (x1 - x0) * s / 10, y0 + (y1 - y0) * s / 10);
                 pause(40);

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -77,18 +78,22 @@ Scene load_scene_for_view(const std::string& path, fs::path& obj_file) {
 
 struct Reload {
     ShaderWatch watch;
-    bool active = false;    // a file changed since the start: compile from disk from now on
-    ShaderOverrides good;   // the last good compile of each variant's shaders
+    int generation = 0;               // how many times the folder changed
+    std::map<int, int> compiled;      // variant slot -> the generation it was last compiled at
+    ShaderOverrides good;             // the last good compile of each variant's shaders
     double next_poll = 0;
 };
 
-// Compiles a variant from disk (once hot reload is active); a failure leaves the last good one in place.
+// Compiles a variant from disk if the folder changed since it was last compiled (never before the
+// first change: until then the embedded SPIR-V is the same code). A failure leaves the last good one.
 void refresh_variant(Reload& r, ViewState& st, Shading s) {
-    if (!r.active) return;
+    const int slot = variant_slot(s);
+    if (r.generation == 0 || r.compiled[slot] == r.generation) return;
+    r.compiled[slot] = r.generation;
     VariantSpirv v = compile_variant(r.watch.dir, s);
     // Also on stderr, for whoever edits the shader in a terminal next to the window.
     if (v.ok()) {
-        r.good[variant_slot(s)] = std::move(v);
+        r.good[slot] = std::move(v);
         st.shader_error.clear();
         std::fprintf(stderr, "shadelab: shaders reloaded for %s\n", to_string(s));
     } else {
@@ -220,7 +225,7 @@ int run_view(const ViewArgs& a) {
             if (!reload.watch.dir.empty() && seconds() >= reload.next_poll) {
                 reload.next_poll = seconds() + 0.25;
                 if (shaders_changed(reload.watch)) {
-                    reload.active = true;
+                    ++reload.generation;
                     act.rebuild = true;
                 }
             }

@@ -173,7 +173,7 @@ PanelActions draw_panel(ViewState& st) {
         ImGui::SameLine();
         if (ImGui::Checkbox("split view", &st.split)) a.rebuild = true;
         if (st.split) {
-            a.rebuild |= shading_combo("right of divider", st.right);
+            a.rebuild |= shading_combo("right side", st.right);
             ImGui::SliderFloat("divider", &st.divider, 0.0f, 1.0f);
         }
         if (ImGui::Checkbox("heat map: |variant - Phong, fine|", &st.heat)) a.rebuild = true;
