@@ -189,15 +189,24 @@ int run_view(const ViewArgs& a) {
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
         bool resize = false;
-        int frame = 0;  // frames presented
-        while (!glfwWindowShouldClose(win.window) && !g_stop) {
+        int frame = 0;          // frames presented
+        bool have_shot = false;  // the screenshot buffer holds a presented frame (a resize empties it)
+        for (;;) {
+            // Closing, Esc or a signal ends the loop, but --screenshot first needs a presented frame
+            // since the last resize.
+            const bool stopping = glfwWindowShouldClose(win.window) || g_stop;
+            if (stopping && (a.screenshot.empty() || have_shot)) break;
             glfwPollEvents();
             const VkExtent2D fb = framebuffer_extent(win);
-            if (fb.width == 0 || fb.height == 0) {  // minimised: nothing to draw until it comes back
+            // Minimised (X11 keeps the size of an iconified window, other systems report 0 x 0):
+            // nothing to draw until it comes back.
+            if (fb.width == 0 || fb.height == 0 || glfwGetWindowAttrib(win.window, GLFW_ICONIFIED)) {
+                if (stopping) break;
                 glfwWaitEventsTimeout(0.1);
                 continue;
             }
             if (resize || fb.width != win.swapchain.extent.width || fb.height != win.swapchain.extent.height) {
+                have_shot = false;
                 resize_view_window(win);
                 extent = win.composite.extent;
                 resize_view_renderers(win.ctx, views, extent);
@@ -269,6 +278,7 @@ int run_view(const ViewArgs& a) {
             if (!stats.presented) continue;
             st.cpu_ms = stats.cpu_ms;
             st.gpu_ms = stats.gpu_ms;
+            have_shot = f.screenshot;
             if (act.screenshot) {
                 const std::string path = "shadelab-view-" + std::to_string(++screenshots) + ".png";
                 try {
@@ -283,7 +293,7 @@ int run_view(const ViewArgs& a) {
         }
         if (a.save_at_exit) std::fprintf(stderr, "shadelab: %s\n", save_scene(a.save, st, extent).c_str());
         if (!a.screenshot.empty()) {
-            if (frame == 0) throw EnvironmentError("no frame was presented, so there is no screenshot");
+            if (!have_shot) throw EnvironmentError("no frame was presented, so there is no screenshot");
             write_png(a.screenshot, screenshot_image(win), Encoding::Linear);
         }
     } catch (...) {

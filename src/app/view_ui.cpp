@@ -142,7 +142,7 @@ void object_section(ViewState& st, PanelActions& a) {
 PanelActions draw_panel(ViewState& st) {
     PanelActions a;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, float(st.height) - 16), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, std::max(float(st.height) - 16, 120.0f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("shadelab");
 
     ImGui::Text("%s", st.device.c_str());
