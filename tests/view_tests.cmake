@@ -28,7 +28,7 @@ view_test(edges_torus edges 160x120 ${CMAKE_SOURCE_DIR}/scenes/torus.json)
 # The heat map of coarse flat shading against fine Phong: the object lights up, the background stays black.
 view_test(heat_flat heat 160x120 ${CMAKE_SOURCE_DIR}/scenes/highlight.json --shading flat)
 # With the panel: drawn where it is, the scene untouched elsewhere, and no validation message.
-view_test(ui_panel ui 480x360)
+view_test(ui_panel ui 640x480)
 
 # Without a display: one clear line and exit code 1, whatever the machine running the tests has.
 add_test(NAME view.no_display

@@ -143,6 +143,8 @@ PanelActions draw_panel(ViewState& st) {
     PanelActions a;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, std::max(float(st.height) - 16, 120.0f)), ImGuiCond_FirstUseEver);
+    // In a small window the panel would hide the picture: it starts folded (click its title to open).
+    ImGui::SetNextWindowCollapsed(st.width < 600, ImGuiCond_FirstUseEver);
     ImGui::Begin("shadelab");
 
     ImGui::Text("%s", st.device.c_str());
