@@ -8,6 +8,8 @@
 # edges: `view --hide-ui --edges` differs from `render` (the lines are drawn) but not in the corners
 #       (the background); and draws without validation messages.
 # heat: `view --hide-ui --heat`, likewise: a black background (no difference) and a map on the object.
+# term TERM SCENE2: `view --term TERM` of the default scene equals `render SCENE2`, the default scene
+#       with the other terms' light colours set to 0.
 # ui:   with the panel on, the picture must differ from the --hide-ui one where the panel is (top left)
 #       and match it far from the panel (bottom right). Any validation message (exit code 3) fails both.
 set -u
@@ -23,6 +25,13 @@ if [ "$mode" = split ]; then
   half=$((w / 2))
   run "$compare" "$out/$name-render-left.png" "$out/$name-view-split.png" --region 0 0 $half "$h" --max-diff 2
   run "$compare" "$out/$name-render-right.png" "$out/$name-view-split.png" --region $half 0 $((w - half)) "$h" --max-diff 2
+  exit 0
+fi
+if [ "$mode" = term ]; then
+  term=$1; equivalent=$2; shift 2
+  run "$here/xvfb_run.sh" "$shadelab" view --frames 3 --hide-ui --term "$term" --size "$size" --screenshot "$out/$name-view-term.png"
+  run "$shadelab" render "$equivalent" --size "$size" --output "$out/$name-render-equivalent.png"
+  run "$compare" "$out/$name-render-equivalent.png" "$out/$name-view-term.png" --max-diff 2
   exit 0
 fi
 if [ "$mode" = save ]; then

@@ -18,6 +18,9 @@ endfunction()
 view_test(matches_render_default hide 200x150)
 view_test(matches_render_two_lights hide 160x120 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
 view_test(matches_render_obj hide 128x128 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
+# The term view: one term alone equals the scene whose lights have the other terms' colours at 0.
+view_test(term_diffuse term 160x120 diffuse ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/terms_diffuse_only.json)
+view_test(term_specular term 160x120 specular ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/terms_specular_only.json)
 # Split view: each half is the headless render of its variant.
 view_test(split_flat_phong split 160x120 flat ${CMAKE_SOURCE_DIR}/scenes/highlight.json)
 # Saved settings: render of the file the viewer saved draws the viewer's picture (an OBJ, framed).
