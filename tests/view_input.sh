@@ -1,16 +1,19 @@
 #!/bin/sh
 # The viewer driven by mouse and keys, as a person would. Run under xvfb_run.sh:
-#   view_input.sh SHADELAB PNG_COMPARE X11_INPUT SCENE OUT_DIR NAME 'UNCHANGED TEXT' STEP...
-# Runs the x11_input STEPs (drags, scrolls outside the panel), then S (save), F12 (screenshot) and
-# Esc (quit). The viewer must exit 0 without validation messages, the saved scene must no longer
-# contain UNCHANGED TEXT (what the steps should have changed), and `render` of the saved file must
-# match the F12 picture right of the panel and below the light markers (x >= 350, y >= 170).
+#   view_input.sh SHADELAB PNG_COMPARE X11_INPUT SCENE OUT_DIR NAME 'UNCHANGED TEXT' X:Y:W:H VIEW_ARG STEP...
+# Starts `view SCENE VIEW_ARG` (one word, `-` for none), runs the x11_input STEPs (drags, scrolls),
+# then S (save), F12 (screenshot) and Esc (quit). The viewer must exit 0 without validation messages,
+# the saved scene must no longer contain UNCHANGED TEXT (what the steps should have changed), and
+# `render` of the saved file must match the F12 picture in the region X:Y:W:H (beside the panel and
+# away from the light markers).
 set -u
-shadelab=$1; compare=$2; input=$3; scene=$4; out=$5; name=$6; unchanged=$7; shift 7
+shadelab=$1; compare=$2; input=$3; scene=$4; out=$5; name=$6; unchanged=$7; region=$8; view_arg=$9; shift 9
+[ "$view_arg" = - ] && view_arg=""
+rx=${region%%:*}; rest=${region#*:}; ry=${rest%%:*}; rest=${rest#*:}; rw=${rest%%:*}; rh=${rest#*:}
 dir="$out/$name"
 rm -rf "$dir"; mkdir -p "$dir"
 cd "$dir" || exit 1
-"$shadelab" view "$scene" --size 480x360 --save "$dir/saved.json" 2>"$dir/stderr" &
+"$shadelab" view "$scene" $view_arg --size 480x360 --save "$dir/saved.json" 2>"$dir/stderr" &
 vpid=$!
 trap 'kill "$vpid" 2>/dev/null' EXIT
 # Input only once the viewer is in its loop (it says so when it starts watching shaders/), and has
@@ -34,4 +37,4 @@ wait "$vpid"; rc=$?
 [ -f "$dir/shadelab-view-1.png" ] || { echo "F12 did not write shadelab-view-1.png"; exit 1; }
 if grep -q -F -- "$unchanged" "$dir/saved.json"; then echo "still in the saved scene: $unchanged"; exit 1; fi
 "$shadelab" render "$dir/saved.json" --size 480x360 --output "$dir/render-saved.png" || exit 1
-"$compare" "$dir/render-saved.png" "$dir/shadelab-view-1.png" --region 350 170 130 190 --max-diff 2
+"$compare" "$dir/render-saved.png" "$dir/shadelab-view-1.png" --region "$rx" "$ry" "$rw" "$rh" --max-diff 2

@@ -56,14 +56,17 @@ set_tests_properties(view.resize PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" L
 
 # Mouse and keys: orbit, zoom, pan, S, F12 and Esc, checked through the saved scene and the screenshot;
 # and a point light dragged by its marker.
-function(view_input_test name scene unchanged)
+function(view_input_test name scene unchanged region view_arg)
   add_test(NAME view.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_input.sh
                    $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> $<TARGET_FILE:x11_input>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/${scene} ${VIEW_OUT} view-${name} ${unchanged} ${ARGN})
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/${scene} ${VIEW_OUT} view-${name} ${unchanged} ${region} ${view_arg} ${ARGN})
   set_tests_properties(view.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
 endfunction()
-view_input_test(mouse_and_keys view_input.json "\"eye\": [0.0, 0.0, 3.0]"
+view_input_test(mouse_and_keys view_input.json "\"eye\": [0.0, 0.0, 3.0]" 350:170:130:190 -
                 drag 1 400 180 460 200 scroll 2 420 180 drag 3 420 300 440 310)
 # The light at (0.5, 0.2, 1.6) shows at pixel (395, 118) of 480x360 from the default camera.
-view_input_test(drag_light view_light.json "\"position\": [0.5, 0.2, 1.6]" drag 1 395 118 440 150)
+view_input_test(drag_light view_light.json "\"position\": [0.5, 0.2, 1.6]" 350:170:130:190 - drag 1 395 118 440 150)
+# The split divider dragged from the middle (x 240) to x 400: between them the left variant (the
+# saved scene's) now shows. The scene does not change, so no text has to go.
+view_input_test(drag_divider view_input.json "(nothing)" 300:40:90:300 --split=flat drag 1 240 200 400 200)
