@@ -23,6 +23,8 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(glslang CONFIG REQUIRED)  # after Threads, which its config needs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glfw3 REQUIRED)                          # the viewer's window
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev 1.86, with its backends
 
 # GLSL -> SPIR-V at build time, embedded in the binary. Each fragment shader is also built with
 # WRITE_ID, which adds the primitive-ID attachment the oracle tests read.
@@ -32,7 +34,8 @@ shadelab_add_shaders(shadelab_shaders
     flat.vert flat.frag flat.frag:WRITE_ID
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
     phong.vert phong.frag phong.frag:WRITE_ID
-    reference.vert reference.frag reference.frag:WRITE_ID)
+    reference.vert reference.frag reference.frag:WRITE_ID
+    edges.vert edges.frag)  # the viewer's wireframe overlay
 
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC
@@ -66,7 +69,11 @@ add_library(shadelab_core STATIC
   src/compare/scenes.cpp
   src/compare/sweep.cpp
   src/compare/results.cpp
-  src/app/compare_command.cpp)
+  src/app/compare_command.cpp
+  src/scene/scene_write.cpp
+  src/app/view_camera.cpp
+  src/app/view_reload.cpp
+  src/app/view_heatmap.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 # Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
 set_source_files_properties(src/app/compare_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
@@ -78,8 +85,22 @@ shadelab_warnings(shadelab_core)
 # glslang is built without RTTI, so UBSan's vptr check (in the asan preset) cannot see its types.
 set_source_files_properties(src/gpu/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 
+# `shadelab view`: the window, swapchain and ImGui overlay around the shared frame.
+add_library(shadelab_view STATIC
+  src/gpu/swapchain.cpp
+  src/gpu/edges.cpp
+  src/gpu/imgui_overlay.cpp
+  src/app/view_window.cpp
+  src/app/view_ui.cpp
+  src/app/view_renderers.cpp
+  src/app/view_command.cpp)
+target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
+# Hot reload watches the source tree's shaders/ by default (--shaders overrides).
+target_compile_definitions(shadelab_view PRIVATE SHADELAB_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+shadelab_warnings(shadelab_view)
+
 add_executable(shadelab src/app/main.cpp)
-target_link_libraries(shadelab PRIVATE shadelab_core)
+target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it

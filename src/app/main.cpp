@@ -5,6 +5,7 @@
 
 #include "app/compare_command.h"
 #include "app/render_command.h"
+#include "app/view_command.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
     shadelab::add_render_command(app, render);
     shadelab::CompareArgs compare;
     shadelab::add_compare_command(app, compare);
+    shadelab::ViewArgs view;
+    shadelab::add_view_command(app, view);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -27,6 +30,7 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return shadelab::run_render(render);
         if (app.got_subcommand("compare")) return shadelab::run_compare(compare);
+        if (app.got_subcommand("view")) return shadelab::run_view(view);
     } catch (const shadelab::InputError& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
         return 2;
