@@ -115,6 +115,16 @@ TEST(SceneWrite, DefaultSceneRoundTrips) {
     EXPECT_EQ(describe(parse_scene(scene_to_json(s), "saved.json", "/")), describe(s));
 }
 
+TEST(SceneWrite, AutoTessellationStaysAuto) {
+    const Scene s = parse_scene(R"({"objects": [{"mesh": {"primitive": "torus", "tessellation": "auto", "target_error": 0.02}}]})",
+                                "auto.json", "/");
+    const Scene back = parse_scene(scene_to_json(s), "saved.json", "/");
+    ASSERT_EQ(back.objects.size(), 1u);
+    EXPECT_TRUE(back.objects[0].mesh.auto_tessellation);
+    EXPECT_EQ(back.objects[0].mesh.target_error, 0.02);
+    EXPECT_EQ(back.objects[0].mesh.primitive, Primitive::Torus);
+}
+
 TEST(SceneWrite, RelativeObjPathsBecomeAbsolute) {
     Scene s;
     Object o;

@@ -45,15 +45,6 @@ bool validation_from_env() {
     return v && std::string(v) != "0" && std::string(v) != "";
 }
 
-PreparedScene load_prepared(const std::string& path) {
-    if (path.empty()) return prepare_scene(default_scene());
-    std::filesystem::path p(path);
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") return prepare_obj(p);
-    return prepare_scene(load_scene(p));
-}
-
 } // namespace
 
 int run_render(const RenderArgs& a) {

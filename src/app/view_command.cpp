@@ -65,15 +65,8 @@ bool validation_from_env() {
 
 // As `render` opens it, so that the same argument gives the same scene (an OBJ framed by prepare_obj).
 Scene load_scene_for_view(const std::string& path, fs::path& obj_file) {
-    if (path.empty()) return default_scene();
-    fs::path p(path);
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") {
-        obj_file = p;
-        return prepare_obj(p).scene;
-    }
-    return load_scene(p);
+    if (!path.empty() && is_obj_path(path)) obj_file = path;
+    return load_prepared(path).scene;
 }
 
 struct Reload {

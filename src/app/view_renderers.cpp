@@ -5,6 +5,7 @@
 
 #include "app/view_heatmap.h"
 #include "gpu/edges.h"
+#include "render/auto_tessellation.h"
 
 namespace shadelab {
 namespace {
@@ -24,7 +25,8 @@ Renderer build_variant(Context& ctx, const ViewState& st, Shading shading, VkExt
         o.vert_spirv = it->second.vert;
         o.frag_spirv = it->second.frag;
     }
-    return create_renderer(ctx, prepare_scene(st.scene), o);
+    // "tessellation": "auto" resolves per variant and window size, exactly as `render` resolves it.
+    return create_renderer(ctx, prepare_scene(resolve_auto_tessellation(st.scene, shading, int(extent.width), int(extent.height))), o);
 }
 
 Buffer heat_buffer(const Context& ctx, VkExtent2D e) {

@@ -63,7 +63,7 @@ std::string tidy_log(const std::string& log) {
         if (line.rfind("ERROR: ", 0) == 0) line = line.substr(7);
         else continue;
         if (line.find("compilation terminated") != std::string::npos) continue;
-        if (line.find("errors, compilation") != std::string::npos) continue;
+        if (line.find("compilation errors") != std::string::npos) continue;  // "1 compilation errors.  No code generated."
         out += (out.empty() ? "" : "\n") + line;
     }
     return out.empty() ? log : out;

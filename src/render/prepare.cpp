@@ -1,10 +1,13 @@
 #include "render/prepare.h"
 
+#include <cctype>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "mesh/normals.h"
 #include "mesh/obj.h"
 #include "mesh/primitives.h"
+#include "scene/scene_json.h"
 
 namespace shadelab {
 namespace {
@@ -98,6 +101,18 @@ PreparedScene prepare_obj(const std::filesystem::path& obj) {
     cam.far = distance + 2.0 * radius;
     prepared.scene.lights[0].position = cam.eye + glm::dvec3(radius, radius, 0);
     return prepared;
+}
+
+bool is_obj_path(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".obj";
+}
+
+PreparedScene load_prepared(const std::string& path) {
+    if (path.empty()) return prepare_scene(default_scene());
+    if (is_obj_path(path)) return prepare_obj(path);
+    return prepare_scene(load_scene(path));
 }
 
 } // namespace shadelab

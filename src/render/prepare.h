@@ -45,4 +45,9 @@ namespace shadelab {
 // to the right of the camera.
 PreparedScene prepare_obj(const std::filesystem::path& obj);
 
+// What the front ends open: "" is the default scene, a path ending in .obj (any case) a framed OBJ
+// (prepare_obj), anything else a scene file. Throws InputError naming the file.
+PreparedScene load_prepared(const std::string& path);
+bool is_obj_path(const std::filesystem::path& path);
+
 } // namespace shadelab

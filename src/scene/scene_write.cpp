@@ -25,7 +25,7 @@ const char* normal_mode(NormalMode m) {
     return "mesh";
 }
 
-json mesh(const MeshSpec& m) {
+json counts(const MeshSpec& m) {
     switch (m.primitive) {
     case Primitive::Sphere: return {{"primitive", "sphere"}, {"segments", m.segments}, {"rings", m.rings}};
     case Primitive::Icosphere: return {{"primitive", "icosphere"}, {"subdivisions", m.subdivisions}};
@@ -36,6 +36,17 @@ json mesh(const MeshSpec& m) {
     case Primitive::File: return {{"file", std::filesystem::absolute(m.file).lexically_normal().string()}};
     }
     return {};
+}
+
+// "tessellation": "auto" is kept as such, so that a saved scene still adapts when it is rendered.
+json mesh(const MeshSpec& m) {
+    json j = counts(m);
+    if (m.auto_tessellation) {
+        for (const char* key : {"segments", "rings", "subdivisions"}) j.erase(key);
+        j["tessellation"] = "auto";
+        j["target_error"] = m.target_error;
+    }
+    return j;
 }
 
 // nlohmann's pretty print puts every number of an array on its own line; a scene file is read and
