@@ -1,12 +1,18 @@
 // Rendering with primitive IDs and checking every pixel against the CPU oracle: coverage against an
 // independent pixel-centre rasteriser, colour within a stated tolerance, the background exactly.
 #pragma once
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "gpu_test_env.h"
 #include "render/renderer.h"
+
+namespace shadelab {
+// Variant names in test output, rather than gtest's byte dump.
+inline void PrintTo(Shading s, std::ostream* os) { *os << to_string(s); }
+} // namespace shadelab
 
 namespace shadelab::test {
 

@@ -57,6 +57,9 @@ const OracleCase kOracleScenes[] = {
     {"obj_no_normals", R"({"camera": {"eye": [1.5, 1.2, 2.5]}, "objects": [{"mesh": {"file": "icosahedron.obj"}}]})"},
 };
 
+// Names in test output, rather than gtest's byte dump of the struct.
+void PrintTo(const OracleCase& c, std::ostream* os) { *os << c.name; }
+
 class OracleTest : public GpuTest, public ::testing::WithParamInterface<std::tuple<OracleCase, Shading>> {};
 
 TEST_P(OracleTest, EveryPixelMatchesTheOracle) {

@@ -58,6 +58,8 @@ const EdgeCase kEdgeCases[] = {
     {"camera_inside_sphere", R"({"camera": {"eye": [0, 0, 0.2]}})", 0},
 };
 
+void PrintTo(const EdgeCase& c, std::ostream* os) { *os << c.name; }
+
 class EdgeCaseTest : public GpuTest, public ::testing::WithParamInterface<std::tuple<EdgeCase, Shading>> {};
 
 TEST_P(EdgeCaseTest, DrawsNoNaNAndMatchesTheOracle) {
