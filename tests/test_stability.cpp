@@ -45,6 +45,10 @@ const EdgeCase kEdgeCases[] = {
     {"light_behind", R"({"camera": {"eye": [0, 3, 2]}, "lights": [{"type": "directional", "direction": [0.3, 1, 0]}],
         "objects": [{"mesh": {"primitive": "plane", "subdivisions": 2}}]})"},
     {"light_inside_object", R"({"lights": [{"position": [0, 0, 0]}]})"},
+    // The plane has a vertex exactly at the origin: there L is the zero vector, which GLSL's normalize
+    // would turn into NaN (Gouraud lights that vertex, and the NaN would spread over its triangles).
+    {"light_at_a_vertex", R"({"camera": {"eye": [0, 3, 2]}, "lights": [{"position": [0, 0, 0]}, {"position": [0.5, 1, 0.5]}],
+        "objects": [{"mesh": {"primitive": "plane", "subdivisions": 2}}]})"},
     {"light_at_surface_point", R"({"lights": [{"position": [0, 0, 1]}], "objects": [{"mesh": {"primitive": "sphere", "segments": 16, "rings": 8}}]})"},
     {"scale_1e-3", R"({"camera": {"eye": [0, 0, 0.003], "near": 0.0001, "far": 1}, "lights": [{"position": [0.002, 0.002, 0.002]}],
         "objects": [{"scale": 0.001}]})"},
