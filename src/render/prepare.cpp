@@ -4,6 +4,7 @@
 
 #include "mesh/normals.h"
 #include "mesh/obj.h"
+#include "mesh/optimize.h"
 #include "mesh/primitives.h"
 
 namespace shadelab {
@@ -45,7 +46,7 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
     return p;
 }
 
-PreparedScene prepare_scene(const Scene& scene) {
+PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     PreparedScene out;
     out.scene = scene;
     for (const Object& o : scene.objects) {
@@ -56,6 +57,7 @@ PreparedScene prepare_scene(const Scene& scene) {
             compute_vertex_normals(p.mesh, o.normals, o.crease_angle);
         else if (p.mesh.normals.empty())
             compute_vertex_normals(p.mesh, NormalMode::Angle, o.crease_angle);
+        if (options.optimize_meshes) optimize_mesh(p.mesh);
         p.model = model_matrix(o);
         p.normal_matrix = normal_matrix(p.model);
         p.mirrored = glm::determinant(glm::dmat3(p.model)) < 0.0;
@@ -69,14 +71,14 @@ PreparedScene prepare_scene(const Scene& scene) {
 
 namespace shadelab {
 
-PreparedScene prepare_obj(const std::filesystem::path& obj) {
+PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions& options) {
     Scene scene;
     scene.lights.push_back(Light{});
     Object object;
     object.mesh.primitive = Primitive::File;
     object.mesh.file = obj;
     scene.objects.push_back(object);
-    PreparedScene prepared = prepare_scene(scene);
+    PreparedScene prepared = prepare_scene(scene, options);
 
     // Bounding sphere: the box's centre and the farthest vertex from it.
     const Mesh& mesh = prepared.objects[0].mesh;

@@ -24,8 +24,12 @@ struct PreparedScene {
     std::vector<PreparedObject> objects;
 };
 
+struct PrepareOptions {
+    bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
+};
+
 // Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file.
-PreparedScene prepare_scene(const Scene& scene);
+PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = {});
 
 // M = T * Rz * Ry * Rx * S, rotations in degrees.
 glm::dmat4 model_matrix(const Object& object);
@@ -43,6 +47,6 @@ namespace shadelab {
 // An OBJ file as a scene: the default light and material, the camera fitted to the mesh's bounding
 // sphere (looking down -Z at its centre, filling the vertical field of view), the light above and
 // to the right of the camera.
-PreparedScene prepare_obj(const std::filesystem::path& obj);
+PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions& options = {});
 
 } // namespace shadelab
