@@ -23,6 +23,7 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(glslang CONFIG REQUIRED)  # after Threads, which its config needs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(meshoptimizer CONFIG REQUIRED)
 
 # GLSL -> SPIR-V at build time, embedded in the binary. Each fragment shader is also built with
 # WRITE_ID, which adds the primitive-ID attachment the oracle tests read.
@@ -59,6 +60,7 @@ add_library(shadelab_core STATIC
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
+  src/mesh/optimize.cpp
   src/render/renderer.cpp
   src/render/auto_tessellation.cpp
   src/app/render_command.cpp
@@ -66,14 +68,18 @@ add_library(shadelab_core STATIC
   src/compare/scenes.cpp
   src/compare/sweep.cpp
   src/compare/results.cpp
-  src/app/compare_command.cpp)
+  src/app/compare_command.cpp
+  src/bench/bench.cpp
+  src/bench/glmark2.cpp
+  src/app/bench_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 # Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
-set_source_files_properties(src/app/compare_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+set_source_files_properties(src/app/compare_command.cpp src/app/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
-    glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads)
+    glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads
+    meshoptimizer::meshoptimizer)
 shadelab_warnings(shadelab_core)
 # glslang is built without RTTI, so UBSan's vptr check (in the asan preset) cannot see its types.
 set_source_files_properties(src/gpu/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
@@ -83,6 +89,7 @@ target_link_libraries(shadelab PRIVATE shadelab_core)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
+install(FILES tools/bench_chart.py DESTINATION share/shadelab)  # `shadelab bench` draws its charts with it
 
 if(SHADELAB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -36,3 +36,6 @@ cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CUR
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
+# shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
+add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
+set_tests_properties(cli.bench_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)

@@ -9,6 +9,7 @@ packages="
   libglm-dev libglfw3-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
   libgtest-dev clang libclang-rt-14-dev
   python3-matplotlib
+  libmeshoptimizer-dev glmark2-x11 glmark2-data xvfb hyperfine
 "
 missing=""
 for p in $packages; do

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench_command.h"
 #include "app/compare_command.h"
 #include "app/render_command.h"
 #include "util/error.h"
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
     shadelab::add_render_command(app, render);
     shadelab::CompareArgs compare;
     shadelab::add_compare_command(app, compare);
+    shadelab::BenchArgs bench;
+    shadelab::add_bench_command(app, bench);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -27,6 +30,7 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) return shadelab::run_render(render);
         if (app.got_subcommand("compare")) return shadelab::run_compare(compare);
+        if (app.got_subcommand("bench")) return shadelab::run_bench_command(bench);
     } catch (const shadelab::InputError& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
         return 2;

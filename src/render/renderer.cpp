@@ -75,6 +75,8 @@ void update_uniforms(Renderer& r) {
 FrameTimes render_frames(Renderer& r, int frames) {
     const Context& ctx = *r.ctx;
     FrameTimes times;
+    times.wall_ms.reserve(size_t(frames));  // no allocation inside the timed loop
+    times.gpu_ms.reserve(size_t(frames));
     const glm::vec3 background(r.scene.scene.background);
     for (int f = 0; f < frames; ++f) {
         auto start = std::chrono::steady_clock::now();

@@ -1,0 +1,208 @@
+#include "app/bench_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <sys/utsname.h>
+#include <sys/wait.h>
+
+#include "bench/bench.h"
+#include "bench/glmark2.h"
+#include "util/error.h"
+
+#ifndef SHADELAB_SOURCE_DIR
+#define SHADELAB_SOURCE_DIR "."
+#endif
+
+namespace shadelab {
+
+void add_bench_command(CLI::App& app, BenchArgs& a) {
+    CLI::App* cmd = app.add_subcommand("bench", "Steady-state frame times per variant: bunny, triangle and pixel sweeps, floor, glmark2");
+    cmd->add_option("--frames", a.frames, "Timed frames per variant and scene, after the warm-up")->check(CLI::Range(1, 100000))->capture_default_str();
+    cmd->add_option("--warmup", a.warmup, "Untimed frames first (the first carries the JIT)")->check(CLI::Range(0, 100000))->capture_default_str();
+    cmd->add_option("--groups", a.groups, "Comma-separated: bunny, meshopt-off, triangles, pixels, floor")->capture_default_str();
+    cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
+    cmd->add_option("--bunny", a.bunny, "The bunny OBJ (Debian's glmark2-data)")->capture_default_str();
+    cmd->add_option("--max-triangles", a.max_triangles, "Largest sphere of the triangle sweep (1e3 .. 1e6)")->check(CLI::Range(1e3, 1e6))->capture_default_str();
+    cmd->add_option("--max-size", a.max_size, "Largest side of the pixel sweep (256 .. 2048, doubling)")->check(CLI::Range(256, 2048))->capture_default_str();
+    cmd->add_flag("--glmark2", a.glmark2, "Also run glmark2's shading scene on the same bunny and size, under a private Xvfb");
+    cmd->add_option("--glmark2-duration", a.glmark2_duration, "Seconds per glmark2 shading")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+    cmd->add_option("--out", a.out, "Output folder (bench.json, table.txt, charts)")->capture_default_str();
+    cmd->add_flag("--no-charts", a.no_charts, "Skip the charts");
+    cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+const char* glmark2_name(Shading s) {
+    switch (s) {
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong: return "phong";
+    case Shading::BlinnPhong: return "blinn-phong-inf";
+    default: return "gouraud";  // glmark2 has no flat shading: compared with its cheapest
+    }
+}
+
+nlohmann::json machine(const Context& ctx) {
+    utsname u{};
+    uname(&u);
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    char when[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return {{"device", ctx.properties.deviceName},
+            {"driver_version", ctx.properties.driverVersion},
+            {"hardware_concurrency", std::thread::hardware_concurrency()},
+            {"LP_NUM_THREADS", threads ? nlohmann::json(threads) : nlohmann::json(nullptr)},
+            {"kernel", std::string(u.sysname) + " " + u.release + " " + u.machine},
+            {"date", when}};
+}
+
+const BenchResult* find(const std::vector<BenchResult>& rs, const std::string& group, const std::string& name, Shading s) {
+    for (const BenchResult& r : rs)
+        if (r.group == group && r.name == name && r.shading == s) return &r;
+    return nullptr;
+}
+
+void draw_charts(const std::filesystem::path& out) {
+    std::filesystem::path script = SHADELAB_SOURCE_DIR "/tools/bench_chart.py";
+    std::error_code ec;
+    const auto installed = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/shadelab/bench_chart.py";
+    if (!ec && std::filesystem::exists(installed)) script = installed;
+    if (const char* env = std::getenv("SHADELAB_BENCH_CHART")) script = env;
+    if (!std::filesystem::exists(script)) {
+        std::fprintf(stderr, "shadelab: charts skipped: %s not found (set SHADELAB_BENCH_CHART)\n", script.c_str());
+        return;
+    }
+    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + (out / "bench.json").string() + "' '" + out.string() + "'";
+    const int status = std::system(cmd.c_str());
+    if (status != 0) std::fprintf(stderr, "shadelab: charts: %s exited with status %d\n", script.c_str(), WEXITSTATUS(status));
+}
+
+} // namespace
+
+int run_bench_command(const BenchArgs& a) {
+    BenchPlan plan;
+    plan.bunny = a.bunny;
+    plan.groups = split(a.groups);
+    plan.max_triangles = a.max_triangles;
+    plan.max_side = uint32_t(a.max_size);
+    plan.shadings.clear();
+    for (const std::string& name : split(a.shading)) {
+        Shading s;
+        if (!parse_shading(name, s)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        plan.shadings.push_back(s);
+    }
+    if (plan.shadings.empty()) throw InputError("--shading: no variant given");
+    const std::vector<BenchScene> scenes = bench_scenes(plan);
+    const std::filesystem::path out(a.out);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError(a.out + ": cannot create folder (" + ec.message() + ")");
+
+    // SHADELAB_VALIDATION=1 (as in the tests) adds the validation layer; it slows every frame, so the
+    // figures of such a run are not the ones to quote.
+    const char* v = std::getenv("SHADELAB_VALIDATION");
+    const bool validation = v && std::string(v) != "0" && std::string(v) != "";
+    Context ctx = create_context({a.device, validation, {}, {}});
+    std::vector<BenchResult> results;
+    std::vector<Glmark2Result> glmark2;
+    nlohmann::json info;
+    try {
+        info = machine(ctx);
+        for (const BenchScene& scene : scenes) {
+            PreparedScene prepared = scene.make();
+            for (Shading s : scene.shadings) {
+                results.push_back(run_bench(ctx, scene, prepared, s, a.warmup, a.frames));
+                const BenchResult& r = results.back();
+                std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
+            }
+            // Side by side: glmark2 runs right after shadelab's bunny, in the same process's run.
+            if (scene.group == "bunny" && a.glmark2) {
+                std::vector<std::string> names;
+                for (Shading s : {Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) names.push_back(glmark2_name(s));
+                glmark2 = run_glmark2(names, "bunny", scene.width, scene.height, a.glmark2_duration);
+            }
+        }
+    } catch (...) {
+        destroy_context(ctx);
+        throw;
+    }
+    destroy_context(ctx);
+
+    nlohmann::json j;
+    j["machine"] = info;
+    j["validation"] = validation;
+    j["frames"] = a.frames;
+    j["warmup"] = a.warmup;
+    j["results"] = nlohmann::json::array();
+    for (const BenchResult& r : results) j["results"].push_back(to_json(r));
+
+    std::string summary;
+    char line[256];
+    // Ratios against glmark2 on the bunny.
+    j["glmark2"] = nlohmann::json::array();
+    for (const Glmark2Result& g : glmark2)
+        j["glmark2"].push_back({{"shading", g.shading}, {"fps", g.fps}, {"frame_ms", g.frame_ms}, {"line", g.line}, {"error", g.error}});
+    j["ratios"] = nlohmann::json::array();
+    if (!glmark2.empty()) {
+        summary += "\nshadelab / glmark2 on the bunny at 800x600 (wall median vs glmark2's mean FrameTime):\n";
+        for (Shading s : plan.shadings) {
+            const BenchResult* r = find(results, "bunny", "bunny", s);
+            if (!r) continue;
+            for (const Glmark2Result& g : glmark2) {
+                if (g.shading != glmark2_name(s) || g.frame_ms <= 0) continue;
+                const double ratio = r->wall_ms.median / g.frame_ms;
+                j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", g.shading}, {"shadelab_ms", r->wall_ms.median},
+                                       {"glmark2_ms", g.frame_ms}, {"ratio", ratio}});
+                std::snprintf(line, sizeof line, "  %-12s %8.3f ms   glmark2 %-16s %8.3f ms   ratio %.3f\n", to_string(s),
+                              r->wall_ms.median, g.shading.c_str(), g.frame_ms, ratio);
+                summary += line;
+            }
+        }
+    }
+    // Distance from the floor: the same size with nothing drawn, and one full-screen quad.
+    j["floor"] = nlohmann::json::array();
+    const BenchResult* empty = find(results, "floor", "empty", Shading::Phong);
+    for (Shading s : plan.shadings) {
+        const BenchResult* r = find(results, "bunny", "bunny", s);
+        const BenchResult* quad = find(results, "floor", "fullscreen-quad", s);
+        if (!r || !empty || !quad) continue;
+        if (summary.find("floor") == std::string::npos)
+            summary += "\nbunny against the floor at 800x600 (wall medians):\n";
+        j["floor"].push_back({{"shading", to_string(s)}, {"bunny_ms", r->wall_ms.median}, {"empty_ms", empty->wall_ms.median},
+                              {"fullscreen_quad_ms", quad->wall_ms.median}, {"over_empty", r->wall_ms.median / empty->wall_ms.median},
+                              {"over_fullscreen_quad", r->wall_ms.median / quad->wall_ms.median}});
+        std::snprintf(line, sizeof line, "  %-12s bunny %8.3f ms   empty %8.3f ms   full-screen quad %8.3f ms   bunny/quad %.2f\n",
+                      to_string(s), r->wall_ms.median, empty->wall_ms.median, quad->wall_ms.median, r->wall_ms.median / quad->wall_ms.median);
+        summary += line;
+    }
+
+    const std::string table = format_table(results) + summary;
+    std::printf("%s", table.c_str());
+    std::ofstream(out / "table.txt") << table;
+    std::ofstream json_file(out / "bench.json");
+    json_file << j.dump(2) << "\n";
+    if (!json_file) throw InputError((out / "bench.json").string() + ": cannot write");
+    if (!a.no_charts) draw_charts(out);
+    if (int n = validation_message_count(); n > 0) {
+        std::fprintf(stderr, "shadelab: %d validation messages\n", n);
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace shadelab

@@ -1,0 +1,150 @@
+#include "bench/bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/renderer.h"
+#include "scene/scene_json.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+// A UV sphere with segments = 2 * rings has 2 * segments * (rings - 1) triangles.
+Scene sphere_scene(double triangles) {
+    const int rings = std::max(2, int(std::lround(std::sqrt(triangles / 4.0) + 0.5)));
+    Scene s = default_scene();
+    s.objects.resize(1);
+    s.objects[0].mesh.primitive = Primitive::Sphere;
+    s.objects[0].mesh.rings = rings;
+    s.objects[0].mesh.segments = 2 * rings;
+    return s;
+}
+
+// A two-triangle plane facing the camera, far larger than the view: every pixel is shaded once.
+Scene fullscreen_scene() {
+    Scene s = default_scene();
+    s.objects.resize(1);
+    Object& o = s.objects[0];
+    o.mesh = MeshSpec{};
+    o.mesh.primitive = Primitive::Plane;
+    o.mesh.subdivisions = 1;
+    o.rotate = {90, 0, 0};  // +Y normal to +Z, towards the default camera
+    o.scale = {20, 20, 20};
+    return s;
+}
+
+} // namespace
+
+Spread spread(const std::vector<double>& v) {
+    if (v.empty()) return {};
+    return {median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+}
+
+std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
+    const std::vector<std::string> known{"bunny", "meshopt-off", "triangles", "pixels", "floor"};
+    for (const std::string& g : plan.groups)
+        if (std::find(known.begin(), known.end(), g) == known.end())
+            throw InputError("--groups " + g + ": unknown group (bunny, meshopt-off, triangles, pixels, floor)");
+    auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
+    if ((wants("bunny") || wants("meshopt-off")) && !std::filesystem::exists(plan.bunny))
+        throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
+
+    std::vector<BenchScene> out;
+    const std::string bunny = plan.bunny;
+    if (wants("bunny"))
+        out.push_back({"bunny", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings});
+    if (wants("meshopt-off"))
+        out.push_back({"meshopt-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny, PrepareOptions{false}); }, plan.shadings});
+    if (wants("triangles"))
+        for (double t : {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6}) {
+            if (t > plan.max_triangles * 1.0001) break;
+            out.push_back({"triangles", "sphere-" + std::to_string(int64_t(t)), 512, 512,
+                           [t] { return prepare_scene(sphere_scene(t)); }, plan.shadings});
+        }
+    if (wants("pixels"))
+        for (uint32_t side = 256; side <= plan.max_side; side *= 2)
+            out.push_back({"pixels", "default-" + std::to_string(side), side, side,
+                           [] { return prepare_scene(default_scene()); }, plan.shadings});
+    if (wants("floor")) {
+        Scene empty = default_scene();
+        empty.objects.clear();
+        out.push_back({"floor", "empty", 800, 600, [empty] { return prepare_scene(empty); }, {Shading::Phong}});
+        out.push_back({"floor", "fullscreen-quad", 800, 600, [] { return prepare_scene(fullscreen_scene()); }, plan.shadings});
+    }
+    return out;
+}
+
+BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames) {
+    BenchResult r;
+    r.group = scene.group;
+    r.name = scene.name;
+    r.shading = shading;
+    r.width = scene.width;
+    r.height = scene.height;
+    for (const PreparedObject& o : prepared.objects) r.triangles += o.mesh.triangle_count();
+    r.warmup = warmup;
+    r.frames = frames;
+
+    RenderOptions options;
+    options.width = scene.width;
+    options.height = scene.height;
+    options.shading = shading;
+    const auto t0 = std::chrono::steady_clock::now();
+    Renderer renderer = create_renderer(ctx, std::move(prepared), options);
+    r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    try {
+        if (warmup > 0) r.first_frame_ms = render_frames(renderer, warmup).wall_ms.front();
+        const FrameTimes t = render_frames(renderer, frames);
+        r.wall_ms = spread(t.wall_ms);
+        r.gpu_ms = spread(t.gpu_ms);
+        r.vertex_invocations = t.vertex_invocations;
+        r.fragment_invocations = t.fragment_invocations;
+    } catch (...) {
+        destroy_renderer(renderer);
+        throw;
+    }
+    destroy_renderer(renderer);
+    return r;
+}
+
+nlohmann::json to_json(const BenchResult& r) {
+    auto s = [](const Spread& x) { return nlohmann::json{{"median", x.median}, {"min", x.min}, {"max", x.max}}; };
+    return {{"group", r.group},
+            {"scene", r.name},
+            {"shading", to_string(r.shading)},
+            {"width", r.width},
+            {"height", r.height},
+            {"pixels", uint64_t(r.width) * r.height},
+            {"triangles", r.triangles},
+            {"warmup", r.warmup},
+            {"frames", r.frames},
+            {"setup_ms", r.setup_ms},
+            {"first_frame_ms", r.first_frame_ms},
+            {"wall_ms", s(r.wall_ms)},
+            {"gpu_ms", s(r.gpu_ms)},
+            {"vertex_invocations", r.vertex_invocations},
+            {"fragment_invocations", r.fragment_invocations}};
+}
+
+std::string format_table(const std::vector<BenchResult>& results) {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9s %10s %19s %10s %19s %10s\n", "group", "scene", "shading",
+                  "size", "triangles", "wall ms", "wall min-max", "gpu ms", "gpu min-max", "vert inv");
+    out += line;
+    for (const BenchResult& r : results) {
+        const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+        std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9zu %10.3f %9.3f-%-9.3f %10.3f %9.3f-%-9.3f %10llu\n",
+                      r.group.c_str(), r.name.c_str(), to_string(r.shading), size.c_str(), r.triangles, r.wall_ms.median,
+                      r.wall_ms.min, r.wall_ms.max, r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max,
+                      static_cast<unsigned long long>(r.vertex_invocations));
+        out += line;
+    }
+    return out;
+}
+
+} // namespace shadelab

@@ -1,0 +1,62 @@
+// `shadelab bench`: steady-state frame times of each variant over scenes that sweep triangles and
+// pixels, a floor (what lavapipe costs with nothing or one full-screen quad to draw), and the data for
+// the table, the JSON file and the charts.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gpu/context.h"
+#include "render/prepare.h"
+
+namespace shadelab {
+
+// One scene at one size; each listed variant is measured on it.
+struct BenchScene {
+    std::string group;  // "bunny", "meshopt-off", "triangles", "pixels", "floor"
+    std::string name;   // "bunny", "sphere-1000", "default-512", "empty", "fullscreen-quad"
+    uint32_t width = 512, height = 512;
+    std::function<PreparedScene()> make;  // built only when its turn comes, so a 10^6 sphere is not held long
+    std::vector<Shading> shadings;
+};
+
+struct Spread {
+    double median = 0, min = 0, max = 0;
+};
+
+struct BenchResult {
+    std::string group, name;
+    Shading shading = Shading::Phong;
+    uint32_t width = 0, height = 0;
+    size_t triangles = 0;
+    int warmup = 0, frames = 0;
+    double setup_ms = 0;        // create_renderer: pipeline, buffers, target
+    double first_frame_ms = 0;  // the first warm-up frame, which carries lavapipe's JIT
+    Spread wall_ms, gpu_ms;
+    uint64_t vertex_invocations = 0, fragment_invocations = 0;
+};
+
+Spread spread(const std::vector<double>& values);
+
+// The standard set: the bunny (optimised and not) at 800x600, the sphere sweep up to max_triangles at
+// 512x512, the default scene at 256^2 up to max_side^2, and the floor at 800x600.
+struct BenchPlan {
+    std::string bunny = "/usr/share/glmark2/models/bunny.obj";
+    std::vector<std::string> groups{"bunny", "meshopt-off", "triangles", "pixels", "floor"};
+    std::vector<Shading> shadings{Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
+    double max_triangles = 1e6;
+    uint32_t max_side = 2048;
+};
+// Throws InputError for an unknown group or a missing bunny file (when its group is asked for).
+std::vector<BenchScene> bench_scenes(const BenchPlan& plan);
+
+// Renders `warmup` untimed frames, then `frames` timed ones, each submitted alone and waited for.
+BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames);
+
+nlohmann::json to_json(const BenchResult& r);
+// A fixed-width table, one row per result.
+std::string format_table(const std::vector<BenchResult>& results);
+
+} // namespace shadelab

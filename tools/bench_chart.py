@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Charts for `shadelab bench`: frame time against triangles and against pixels, log-log, with the
+least-squares slope of log(ms) on log(x) per variant. Usage: bench_chart.py bench.json OUT_DIR"""
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    print("bench_chart.py: matplotlib is missing (apt-get install python3-matplotlib)", file=sys.stderr)
+    sys.exit(1)
+
+
+def slope(xs, ys):
+    lx = [math.log(x) for x in xs]
+    ly = [math.log(y) for y in ys]
+    n = len(lx)
+    mx, my = sum(lx) / n, sum(ly) / n
+    sxx = sum((a - mx) ** 2 for a in lx)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
+
+
+def series(results, group, key):
+    out = {}
+    for r in results:
+        if r["group"] == group and r["wall_ms"]["median"] > 0:
+            out.setdefault(r["shading"], []).append((r[key], r["wall_ms"]["median"], r["gpu_ms"]["median"]))
+    return {s: sorted(v) for s, v in out.items()}
+
+
+def main():
+    if len(sys.argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(sys.argv[1]) as f:
+        data = json.load(f)
+    out_dir = sys.argv[2]
+    results = data["results"]
+    panels = [("triangles", "triangles", "triangles (sphere, 512x512)"),
+              ("pixels", "pixels", "pixels (default scene, 256^2 .. 2048^2)")]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    slopes = {}
+    for ax, (group, key, label) in zip(axes, panels):
+        for shading, pts in series(results, group, key).items():
+            if len(pts) < 2:
+                continue
+            xs = [p[0] for p in pts]
+            ys = [p[1] for p in pts]
+            k = slope(xs, ys)
+            # The upper half of the sweep, where the fixed cost per frame weighs least.
+            half = pts[len(pts) // 2:]
+            k_top = slope([p[0] for p in half], [p[1] for p in half]) if len(half) >= 2 else float("nan")
+            slopes.setdefault(group, {})[shading] = {"slope": k, "slope_upper_half": k_top}
+            ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f} (upper half {k_top:.2f})")
+        ax.set_xlabel(label)
+        ax.set_ylabel("wall ms per frame (median)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    machine = data.get("machine", {})
+    fig.suptitle(f"shadelab bench on {machine.get('device', '?')}, {machine.get('hardware_concurrency', '?')} cores, "
+                 f"LP_NUM_THREADS={machine.get('LP_NUM_THREADS')}, {data.get('frames')} frames per point", fontsize=10)
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"bench.{ext}"), dpi=110)
+    with open(os.path.join(out_dir, "slopes.json"), "w") as f:
+        json.dump(slopes, f, indent=2)
+    for group, per in slopes.items():
+        for shading, s in per.items():
+            print(f"slope {group:9s} {shading:12s} {s['slope']:.3f} (upper half {s['slope_upper_half']:.3f})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
