@@ -121,8 +121,10 @@ int run_bench_command(const BenchArgs& a) {
     std::vector<BenchResult> results;
     std::vector<Glmark2Result> glmark2;
     nlohmann::json info;
+    PipelineCacheProbe cache;
     try {
         info = machine(ctx);
+        cache = probe_pipeline_cache(ctx);
         for (const BenchScene& scene : scenes) {
             PreparedScene prepared = scene.make();
             for (Shading s : scene.shadings) {
@@ -146,6 +148,8 @@ int run_bench_command(const BenchArgs& a) {
     nlohmann::json j;
     j["machine"] = info;
     j["validation"] = validation;
+    j["pipeline_cache"] = {{"data_bytes", cache.data_bytes}, {"create_4_pipelines_cold_ms", cache.cold_ms},
+                           {"create_4_pipelines_from_cache_ms", cache.warm_ms}};
     j["frames"] = a.frames;
     j["warmup"] = a.warmup;
     j["results"] = nlohmann::json::array();
@@ -191,6 +195,9 @@ int run_bench_command(const BenchArgs& a) {
         summary += line;
     }
 
+    std::snprintf(line, sizeof line, "\nVkPipelineCache: %zu bytes after the 4 variants; creating them %.2f ms into an empty cache, %.2f ms from its data\n",
+                  cache.data_bytes, cache.cold_ms, cache.warm_ms);
+    summary += line;
     const std::string table = format_table(results) + summary;
     std::printf("%s", table.c_str());
     std::ofstream(out / "table.txt") << table;

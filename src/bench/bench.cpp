@@ -111,6 +111,34 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     return r;
 }
 
+PipelineCacheProbe probe_pipeline_cache(Context& ctx) {
+    PipelineCacheProbe p;
+    PipelineLayout layout = create_pipeline_layout(ctx);
+    auto create_all = [&](VkPipelineCache cache) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) {
+            VkPipeline pipeline = create_pipeline(ctx, layout, PipelineKey{s, 1, SHADELAB_TERM_ALL, false}, {}, cache);
+            vkDestroyPipeline(ctx.device, pipeline, nullptr);
+        }
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    VkPipelineCache cold = VK_NULL_HANDLE, warm = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineCache(ctx.device, &info, nullptr, &cold));
+    p.cold_ms = create_all(cold);
+    VK_CHECK(vkGetPipelineCacheData(ctx.device, cold, &p.data_bytes, nullptr));
+    std::vector<char> data(p.data_bytes);
+    VK_CHECK(vkGetPipelineCacheData(ctx.device, cold, &p.data_bytes, data.data()));
+    info.initialDataSize = data.size();
+    info.pInitialData = data.data();
+    VK_CHECK(vkCreatePipelineCache(ctx.device, &info, nullptr, &warm));
+    p.warm_ms = create_all(warm);
+    vkDestroyPipelineCache(ctx.device, cold, nullptr);
+    vkDestroyPipelineCache(ctx.device, warm, nullptr);
+    destroy_pipeline_layout(ctx, layout);
+    return p;
+}
+
 nlohmann::json to_json(const BenchResult& r) {
     auto s = [](const Spread& x) { return nlohmann::json{{"median", x.median}, {"min", x.min}, {"max", x.max}}; };
     return {{"group", r.group},

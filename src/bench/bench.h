@@ -55,6 +55,14 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan);
 // Renders `warmup` untimed frames, then `frames` timed ones, each submitted alone and waited for.
 BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames);
 
+// What a VkPipelineCache holds and saves on this driver: the four variants' pipelines created into an
+// empty cache, its data size, then created again from a cache made from that data (times in ms).
+struct PipelineCacheProbe {
+    size_t data_bytes = 0;
+    double cold_ms = 0, warm_ms = 0;
+};
+PipelineCacheProbe probe_pipeline_cache(Context& ctx);
+
 nlohmann::json to_json(const BenchResult& r);
 // A fixed-width table, one row per result.
 std::string format_table(const std::vector<BenchResult>& results);

@@ -57,7 +57,8 @@ void destroy_pipeline_layout(const Context& ctx, PipelineLayout& layout) {
     layout = PipelineLayout{};
 }
 
-VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineKey& key, const ShaderCode& code) {
+VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineKey& key, const ShaderCode& code,
+                           VkPipelineCache cache) {
     if (key.write_ids && !ctx.has_primitive_id)
         throw EnvironmentError("this Vulkan device has no geometryShader feature, needed for primitive IDs");
     const std::string base = stage_file(key.shading);
@@ -145,7 +146,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     info.pDynamicState = &dynamic_state;
     info.layout = layout.layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    VkResult r = vkCreateGraphicsPipelines(ctx.device, cache, 1, &info, nullptr, &pipeline);
     vkDestroyShaderModule(ctx.device, vert, nullptr);
     vkDestroyShaderModule(ctx.device, frag, nullptr);
     VK_CHECK(r);

@@ -39,8 +39,9 @@ struct ShaderCode {
 };
 
 // Back faces are culled; viewport, scissor and front face are dynamic (the front face flips for
-// mirrored objects). Throws EnvironmentError on failure.
+// mirrored objects). `cache` may be VK_NULL_HANDLE (the bench probes a VkPipelineCache with it).
+// Throws EnvironmentError on failure.
 VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineKey& key,
-                           const ShaderCode& code = {});
+                           const ShaderCode& code = {}, VkPipelineCache cache = VK_NULL_HANDLE);
 
 } // namespace shadelab
