@@ -204,6 +204,7 @@ int run_bench_command(const BenchArgs& a) {
     std::ofstream json_file(out / "bench.json");
     json_file << j.dump(2) << "\n";
     if (!json_file) throw InputError((out / "bench.json").string() + ": cannot write");
+    std::fflush(stdout);  // the chart script writes to the same stdout
     if (!a.no_charts) draw_charts(out);
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
