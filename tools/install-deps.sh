@@ -10,6 +10,7 @@ packages="
   xvfb libx11-dev
   libgtest-dev clang libclang-rt-14-dev
   python3-matplotlib
+  libmeshoptimizer-dev glmark2-x11 glmark2-data hyperfine
 "
 missing=""
 for p in $packages; do

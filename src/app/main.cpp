@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench_command.h"
 #include "app/compare_command.h"
 #include "app/render_command.h"
 #include "app/view_command.h"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
     shadelab::add_compare_command(app, compare);
     shadelab::ViewArgs view;
     shadelab::add_view_command(app, view);
+    shadelab::BenchArgs bench;
+    shadelab::add_bench_command(app, bench);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("render")) return shadelab::run_render(render);
         if (app.got_subcommand("compare")) return shadelab::run_compare(compare);
         if (app.got_subcommand("view")) return shadelab::run_view(view);
+        if (app.got_subcommand("bench")) return shadelab::run_bench_command(bench);
     } catch (const shadelab::InputError& e) {
         std::fprintf(stderr, "shadelab: %s\n", e.what());
         return 2;
