@@ -62,7 +62,7 @@ def main():
         ax.legend(fontsize=8)
     machine = data.get("machine", {})
     fig.suptitle(f"shadelab bench on {machine.get('device', '?')}, {machine.get('hardware_concurrency', '?')} cores, "
-                 f"LP_NUM_THREADS={machine.get('LP_NUM_THREADS')}, {data.get('frames')} frames per point", fontsize=10)
+                 f"LP_NUM_THREADS={machine.get('LP_NUM_THREADS') or 'unset'}, {data.get('frames')} frames per point", fontsize=10)
     fig.tight_layout()
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(out_dir, f"bench.{ext}"), dpi=110)
