@@ -14,6 +14,7 @@
 #include "bench/bench.h"
 #include "bench/glmark2.h"
 #include "util/error.h"
+#include "util/split.h"
 
 #ifndef SHADELAB_SOURCE_DIR
 #define SHADELAB_SOURCE_DIR "."
@@ -38,14 +39,6 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
 }
 
 namespace {
-
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');)
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
 
 const char* glmark2_name(Shading s) {
     switch (s) {
@@ -97,11 +90,11 @@ void draw_charts(const std::filesystem::path& out) {
 int run_bench_command(const BenchArgs& a) {
     BenchPlan plan;
     plan.bunny = a.bunny;
-    plan.groups = split(a.groups);
+    plan.groups = split_commas(a.groups);
     plan.max_triangles = a.max_triangles;
     plan.max_side = uint32_t(a.max_size);
     plan.shadings.clear();
-    for (const std::string& name : split(a.shading)) {
+    for (const std::string& name : split_commas(a.shading)) {
         Shading s;
         if (!parse_shading(name, s)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
         plan.shadings.push_back(s);

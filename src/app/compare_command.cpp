@@ -12,6 +12,7 @@
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
+#include "util/split.h"
 
 #ifndef SHADELAB_SOURCE_DIR
 #define SHADELAB_SOURCE_DIR "."
@@ -39,17 +40,9 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
 
 namespace {
 
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string item; std::getline(in, item, ',');)
-        if (!item.empty()) out.push_back(item);
-    return out;
-}
-
 std::vector<Variant> parse_variants(const CompareArgs& a) {
     std::vector<Variant> out;
-    for (const std::string& name : split(a.shading)) {
+    for (const std::string& name : split_commas(a.shading)) {
         Variant v;
         if (!parse_shading(name, v.shading)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
         v.name = name;
@@ -86,7 +79,7 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
 std::vector<int> parse_levels(const std::string& text) {
     if (text.empty()) return geometric_levels(8, 256, 6);
     std::vector<int> out;
-    for (const std::string& item : split(text)) {
+    for (const std::string& item : split_commas(text)) {
         char* end = nullptr;
         const long v = std::strtol(item.c_str(), &end, 10);
         if (*end != 0 || v < 3 || v > 4096) throw InputError("--tessellations " + item + ": expected integers from 3 to 4096");

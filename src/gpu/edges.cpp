@@ -134,19 +134,7 @@ void record_edges(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
     // The same draws as record_frame's, so each line lies on a triangle that frame drew.
-    for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
-        const GpuMesh& m = scene.meshes[i];
-        if (m.count == 0) continue;
-        vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
-        if (m.indices.buffer) {
-            vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, i);
-        } else {
-            vkCmdDraw(cmd, m.count, 1, 0, i);
-        }
-    }
+    draw_meshes(cmd, scene);
     vkCmdEndRendering(cmd);
     transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -67,6 +67,24 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& q) {
     return r;
 }
 
+void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene) {
+    for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
+        const GpuMesh& m = scene.meshes[i];
+        if (m.count == 0) continue;
+        // A mirrored model matrix reverses the on-screen winding of outward faces.
+        vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
+        // The instance index is the object's index into the objects buffer.
+        if (m.indices.buffer) {
+            vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, i);
+        } else {
+            vkCmdDraw(cmd, m.count, 1, 0, i);
+        }
+    }
+}
+
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
                   VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries) {
     vkCmdResetQueryPool(cmd, queries.timestamps, 0, 2);
@@ -119,21 +137,7 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
-    for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
-        const GpuMesh& m = scene.meshes[i];
-        if (m.count == 0) continue;
-        // A mirrored model matrix reverses the on-screen winding of outward faces.
-        vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
-        // The instance index is the object's index into the objects buffer.
-        if (m.indices.buffer) {
-            vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, i);
-        } else {
-            vkCmdDraw(cmd, m.count, 1, 0, i);
-        }
-    }
+    draw_meshes(cmd, scene);
     vkCmdEndRendering(cmd);
     if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
 

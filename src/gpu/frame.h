@@ -42,6 +42,10 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
                   VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
 
+// Draws every mesh of `scene` (front face per object, instance index = object index) with the pipeline
+// and descriptor set already bound, inside a rendering pass. record_frame and the viewer's edges share it.
+void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene);
+
 // Copies the colour image (and the ID image, if any) into host-visible buffers sized for them,
 // and makes the writes visible to the host. Call after record_frame in the same or a later submission.
 void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids);
