@@ -16,6 +16,7 @@ inline void PrintTo(Shading s, std::ostream* os) { *os << to_string(s); }
 
 namespace shadelab::test {
 
+inline constexpr Shading kAllShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
 inline constexpr int kWidth = 160;  // not square, so that an aspect-ratio mistake shows
 inline constexpr int kHeight = 120;
 inline constexpr double kTolerance = 2.0 / 255.0;

@@ -28,7 +28,7 @@ using test::render;
 using test::scene_from;
 using test::expect_matches_oracle;
 
-const Shading kAllShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
+using test::kAllShadings;
 
 struct OracleCase {
     const char* name;

@@ -19,7 +19,7 @@ using test::GpuTest;
 using test::expect_matches_oracle;
 using test::scene_from;
 
-const Shading kAllShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
+using test::kAllShadings;
 
 struct EdgeCase {
     const char* name;

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "gpu/glsl_compiler.h"
+#include "gpu/pipelines.h"
 
 namespace shadelab {
 namespace {
@@ -33,16 +34,6 @@ bool read_text(const fs::path& path, std::string& text) {
     return true;
 }
 
-const char* variant_file(Shading s) {
-    switch (s) {
-    case Shading::Flat: return "flat";
-    case Shading::Gouraud: return "gouraud";
-    case Shading::Phong:
-    case Shading::BlinnPhong: return "phong";
-    }
-    return "phong";
-}
-
 // Appends glslang's message lines, leaving out its summary line and lines already there: both stages
 // include lighting.glsl, and one mistake there should read once.
 void add_lines(std::string& to, const std::string& from) {
@@ -68,7 +59,7 @@ bool shaders_changed(ShaderWatch& w) {
 
 VariantSpirv compile_variant(const fs::path& dir, Shading shading) {
     VariantSpirv out;
-    const std::string base = variant_file(shading);
+    const std::string base = variant_shader_base(shading);
     const std::pair<const char*, VkShaderStageFlagBits> stages[] = {{".vert", VK_SHADER_STAGE_VERTEX_BIT},
                                                                     {".frag", VK_SHADER_STAGE_FRAGMENT_BIT}};
     for (const auto& [ext, stage] : stages) {

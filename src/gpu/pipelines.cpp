@@ -20,8 +20,10 @@ VkShaderModule create_module(const Context& ctx, const std::string& name, std::s
     return module;
 }
 
+} // namespace
+
 // The shader file pair of a variant: Blinn-Phong is Phong with a specialisation constant.
-const char* stage_file(Shading s) {
+const char* variant_shader_base(Shading s) {
     switch (s) {
     case Shading::Flat: return "flat";
     case Shading::Gouraud: return "gouraud";
@@ -30,8 +32,6 @@ const char* stage_file(Shading s) {
     }
     return "phong";
 }
-
-} // namespace
 
 PipelineLayout create_pipeline_layout(const Context& ctx) {
     PipelineLayout out;
@@ -61,7 +61,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
                            VkPipelineCache cache) {
     if (key.write_ids && !ctx.has_primitive_id)
         throw EnvironmentError("this Vulkan device has no geometryShader feature, needed for primitive IDs");
-    const std::string base = stage_file(key.shading);
+    const std::string base = variant_shader_base(key.shading);
     VkShaderModule vert = create_module(ctx, base + ".vert", code.vert);
     VkShaderModule frag = VK_NULL_HANDLE;
     try {

@@ -31,6 +31,10 @@ inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // line
 inline constexpr VkFormat kIdFormat = VK_FORMAT_R32G32_UINT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// The file name stem of a variant's shaders in shaders/: "flat", "gouraud", or "phong" (which
+// Blinn-Phong shares through a specialisation constant).
+const char* variant_shader_base(Shading shading);
+
 // SPIR-V compiled at run time (gpu/glsl_compiler.h) to use instead of the embedded modules of the
 // key's variant; an empty span keeps the embedded one. It must use the variant's vertex layout.
 struct ShaderCode {
