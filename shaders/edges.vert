@@ -8,6 +8,6 @@
 layout(location = 0) in vec3 in_position;
 
 void main() {
-    ObjectData object = objects[gl_InstanceIndex];
+    ObjectData object = objects[draw.object];
     gl_Position = frame.view_proj * (object.model * vec4(in_position, 1.0));
 }

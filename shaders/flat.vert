@@ -10,13 +10,11 @@ layout(location = 1) in vec3 in_face_normal;
 layout(location = 2) in vec3 in_centroid;
 
 layout(location = 0) flat out vec3 out_color;
-layout(location = 1) flat out uint out_object;
 
 void main() {
-    ObjectData object = objects[gl_InstanceIndex];
+    ObjectData object = objects[draw.object];
     gl_Position = frame.view_proj * (object.model * vec4(in_position, 1.0));
     vec3 C = (object.model * vec4(in_centroid, 1.0)).xyz;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * in_face_normal);
     out_color = illuminate(C, N, object);
-    out_object = uint(gl_InstanceIndex);
 }

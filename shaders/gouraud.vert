@@ -8,13 +8,11 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 
 layout(location = 0) out vec3 out_color;
-layout(location = 1) flat out uint out_object;
 
 void main() {
-    ObjectData object = objects[gl_InstanceIndex];
+    ObjectData object = objects[draw.object];
     vec4 P = object.model * vec4(in_position, 1.0);
     gl_Position = frame.view_proj * P;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * in_normal);
     out_color = illuminate(P.xyz, N, object);
-    out_object = uint(gl_InstanceIndex);
 }

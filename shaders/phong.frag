@@ -5,10 +5,9 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
-layout(location = 2) flat in uint in_object;
 
 void main() {
     // Interpolated unit vectors are shorter than unit: renormalise before lighting.
     vec3 N = safe_normalize(in_normal);
-    write_output(illuminate(in_position, N, objects[in_object]), in_object);
+    write_output(illuminate(in_position, N, objects[draw.object]), draw.object);
 }

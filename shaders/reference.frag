@@ -11,7 +11,6 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) flat in vec3 in_shape;
-layout(location = 2) flat in uint in_object;
 
 float torus_distance(vec3 p, float R, float r) {
     return length(vec2(length(p.xz) - R, p.y)) - r;
@@ -65,7 +64,7 @@ bool intersect(int kind, vec2 param, vec3 o, vec3 d, float t0, float t1, out flo
 }
 
 void main() {
-    ObjectData object = objects[in_object];
+    ObjectData object = objects[draw.object];
     // The inverse of the affine model matrix: transpose(normal_matrix) is the inverse of its 3x3.
     mat3 inv3 = transpose(mat3(object.normal_matrix));
     vec3 translation = object.model[3].xyz;
@@ -83,5 +82,5 @@ void main() {
     vec4 clip = frame.view_proj * P;
     gl_FragDepth = clip.z / clip.w;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * n);
-    write_output(illuminate(P.xyz, N, object), in_object);
+    write_output(illuminate(P.xyz, N, object), draw.object);
 }

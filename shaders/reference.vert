@@ -10,13 +10,11 @@ layout(location = 1) in vec3 in_shape;
 
 layout(location = 0) out vec3 out_position;
 layout(location = 1) flat out vec3 out_shape;
-layout(location = 2) flat out uint out_object;
 
 void main() {
-    ObjectData object = objects[gl_InstanceIndex];
+    ObjectData object = objects[draw.object];
     vec4 P = object.model * vec4(in_position, 1.0);
     gl_Position = frame.view_proj * P;
     out_position = P.xyz;
     out_shape = in_shape;
-    out_object = uint(gl_InstanceIndex);
 }

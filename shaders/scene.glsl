@@ -32,3 +32,10 @@ struct ObjectData {
 layout(set = 0, binding = SHADELAB_BINDING_OBJECTS, std430) readonly buffer Objects {
     ObjectData objects[];
 };
+
+// The object being drawn, pushed before each draw. A push constant rather than a flat varying (or
+// gl_InstanceIndex passed on): it is uniform over the draw, so the fragment stage reads the material
+// without one more interpolated attribute per triangle, which lavapipe's setup and binning pay for.
+layout(push_constant) uniform DrawData {
+    uint object;
+} draw;

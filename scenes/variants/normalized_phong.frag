@@ -2,15 +2,15 @@
 #extension GL_GOOGLE_include_directive : require
 // A user variant for `shadelab compare --variant`: Phong shading whose interpolated normal is
 // renormalised only when it has shrunk by more than 1% (a cheap-looking shortcut, to see what it costs
-// in error). It takes phong.vert's outputs: world position, unit world normal, object index.
+// in error). It takes phong.vert's outputs: world position and unit world normal;
+// the object's index is draw.object (a push constant, see scene.glsl).
 #include "lighting.glsl"
 #include "output.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
-layout(location = 2) flat in uint in_object;
 
 void main() {
     vec3 N = dot(in_normal, in_normal) < 0.98 ? safe_normalize(in_normal) : in_normal;
-    write_output(illuminate(in_position, N, objects[in_object]), in_object);
+    write_output(illuminate(in_position, N, objects[draw.object]), draw.object);
 }

@@ -67,7 +67,7 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& q) {
     return r;
 }
 
-void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene) {
+void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene, const PipelineLayout& layout) {
     for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
         const GpuMesh& m = scene.meshes[i];
         if (m.count == 0) continue;
@@ -75,12 +75,12 @@ void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene) {
         vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
-        // The instance index is the object's index into the objects buffer.
+        vkCmdPushConstants(cmd, layout.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(i), &i);
         if (m.indices.buffer) {
             vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, i);
+            vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, 0);
         } else {
-            vkCmdDraw(cmd, m.count, 1, 0, i);
+            vkCmdDraw(cmd, m.count, 1, 0, 0);
         }
     }
 }
@@ -137,7 +137,7 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
-    draw_meshes(cmd, scene);
+    draw_meshes(cmd, scene, layout);
     vkCmdEndRendering(cmd);
     if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
 

@@ -42,9 +42,10 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
                   VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
 
-// Draws every mesh of `scene` (front face per object, instance index = object index) with the pipeline
-// and descriptor set already bound, inside a rendering pass. record_frame and the viewer's edges share it.
-void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene);
+// Draws every mesh of `scene` (front face and the object-index push constant per object) with the
+// pipeline and descriptor set already bound, inside a rendering pass. record_frame and the viewer's
+// edges share it.
+void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene, const PipelineLayout& layout);
 
 // Copies the colour image (and the ID image, if any) into host-visible buffers sized for them,
 // and makes the writes visible to the host. Call after record_frame in the same or a later submission.

@@ -11,7 +11,8 @@
 
 namespace shadelab {
 
-// Set 0: the frame's uniform buffer (binding 0) and the objects' storage buffer (binding 1).
+// Set 0: the frame's uniform buffer (binding 0) and the objects' storage buffer (binding 1); and a
+// push constant, the index of the object being drawn (DrawData in scene.glsl).
 struct PipelineLayout {
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
