@@ -17,13 +17,14 @@ Scene scene_from(const std::string& json) {
     return parse_scene(json, "test.json", test::data_dir());
 }
 
-Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int w, int h) {
+Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int w, int h, VkFormat color_format) {
     RenderOptions options;
     options.width = uint32_t(w);
     options.height = uint32_t(h);
     options.shading = shading;
     options.terms = terms;
     options.write_ids = true;
+    options.color_format = color_format;
     Renderer r = create_renderer(test::gpu(), scene, options);
     render_frames(r, 1);
     Readback out = read_back(r);

@@ -28,7 +28,7 @@ Scene scene_from(const std::string& json);
 
 // One frame at w x h with the ID attachment, read back.
 Readback render(const PreparedScene& scene, Shading shading, uint32_t terms = SHADELAB_TERM_ALL, int w = kWidth,
-                int h = kHeight);
+                int h = kHeight, VkFormat color_format = kColorFormat);
 
 // Difference heat map: red saturates at 0.05, green at 0.5.
 ImageF heat_map(const ImageF& a, const ImageF& b);

@@ -155,6 +155,30 @@ TEST_F(GpuTest, MirroredObjectShowsOutwardFrontFaces) {
     EXPECT_LE(worst, kTolerance);
 }
 
+// The 8-bit target (what `bench` measures by default) holds the float target's picture, converted as
+// Vulkan converts float to UNORM: each byte is one of the two integers nearest 255 * clamp(value).
+TEST_F(GpuTest, EightBitTargetHoldsTheFloatPictureRounded) {
+    // Not 0.3: 76.5 is a tie, which lavapipe rounds down and the spec allows.
+    PreparedScene scene = prepare_scene(scene_from(R"({"background": [0.2, 0.35, 0.4]})"));
+    for (Shading s : kAllShadings) {
+        SCOPED_TRACE(to_string(s));
+        const Readback f = render(scene, s);
+        const Readback b = render(scene, s, SHADELAB_TERM_ALL, kWidth, kHeight, kColorFormat8);
+        ASSERT_EQ(f.ids, b.ids);
+        double worst = 0;
+        size_t exact = 0;
+        for (size_t i = 0; i < f.color.pixels.size(); ++i)
+            for (int c = 0; c < 4; ++c) {
+                const double want = 255.0 * std::clamp<double>(f.color.pixels[i][c], 0.0, 1.0);
+                const double got = 255.0 * double(b.color.pixels[i][c]);
+                worst = std::max(worst, std::abs(got - want));
+                exact += std::abs(got - std::round(want)) < 1e-3;
+            }
+        EXPECT_LT(worst, 1.0);
+        EXPECT_GT(exact, f.color.pixels.size() * 4 * 99 / 100);  // round to nearest, as the spec recommends
+    }
+}
+
 TEST_F(GpuTest, EmptySceneIsBackgroundOnly) {
     PreparedScene scene = prepare_scene(scene_from(R"({"background": [0.2, 0.3, 0.4], "objects": [], "lights": []})"));
     Readback img = render(scene, Shading::Phong);

@@ -13,6 +13,7 @@
 
 #include "bench/bench.h"
 #include "bench/glmark2.h"
+#include "gpu/pipelines.h"
 #include "util/error.h"
 #include "util/split.h"
 
@@ -28,6 +29,8 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     cmd->add_option("--warmup", a.warmup, "Untimed frames first (the first carries the JIT)")->check(CLI::Range(0, 100000))->capture_default_str();
     cmd->add_option("--groups", a.groups, "Comma-separated: bunny, meshopt-off, triangles, pixels, floor")->capture_default_str();
     cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
+    cmd->add_option("--target", a.target, "Colour target: unorm8 (a display frame, like glmark2's RGBA8) or float (render's and compare's)")
+        ->check(CLI::IsMember({"unorm8", "float"}))->capture_default_str();
     cmd->add_option("--bunny", a.bunny, "The bunny OBJ (Debian's glmark2-data)")->capture_default_str();
     cmd->add_option("--max-triangles", a.max_triangles, "Largest sphere of the triangle sweep (1e3 .. 1e6)")->check(CLI::Range(1e3, 1e6))->capture_default_str();
     cmd->add_option("--max-size", a.max_size, "Largest side of the pixel sweep (256 .. 2048, doubling)")->check(CLI::Range(256, 2048))->capture_default_str();
@@ -111,6 +114,7 @@ int run_bench_command(const BenchArgs& a) {
     const char* v = std::getenv("SHADELAB_VALIDATION");
     const bool validation = v && std::string(v) != "0" && std::string(v) != "";
     Context ctx = create_context({a.device, validation, {}, {}});
+    const VkFormat color_format = a.target == "float" ? kColorFormat : kColorFormat8;
     std::vector<BenchResult> results;
     std::vector<Glmark2Result> glmark2;
     nlohmann::json info;
@@ -121,7 +125,7 @@ int run_bench_command(const BenchArgs& a) {
         for (const BenchScene& scene : scenes) {
             PreparedScene prepared = scene.make();
             for (Shading s : scene.shadings) {
-                results.push_back(run_bench(ctx, scene, prepared, s, a.warmup, a.frames));
+                results.push_back(run_bench(ctx, scene, prepared, s, a.warmup, a.frames, color_format));
                 const BenchResult& r = results.back();
                 std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
             }
@@ -143,6 +147,7 @@ int run_bench_command(const BenchArgs& a) {
     j["validation"] = validation;
     j["pipeline_cache"] = {{"data_bytes", cache.data_bytes}, {"create_4_pipelines_cold_ms", cache.cold_ms},
                            {"create_4_pipelines_from_cache_ms", cache.warm_ms}};
+    j["target"] = a.target;
     j["frames"] = a.frames;
     j["warmup"] = a.warmup;
     j["results"] = nlohmann::json::array();

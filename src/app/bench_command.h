@@ -13,6 +13,7 @@ struct BenchArgs {
     std::string groups = "bunny,meshopt-off,triangles,pixels,floor";
     std::string shading = "flat,gouraud,phong,blinn-phong";
     std::string bunny = "/usr/share/glmark2/models/bunny.obj";
+    std::string target = "unorm8";  // or "float": the colour target's format
     double max_triangles = 1e6;
     int max_size = 2048;
     bool glmark2 = false;

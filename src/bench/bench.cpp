@@ -78,7 +78,8 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
     return out;
 }
 
-BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames) {
+BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames,
+                      VkFormat color_format) {
     BenchResult r;
     r.group = scene.group;
     r.name = scene.name;
@@ -93,6 +94,7 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     options.width = scene.width;
     options.height = scene.height;
     options.shading = shading;
+    options.color_format = color_format;
     const auto t0 = std::chrono::steady_clock::now();
     Renderer renderer = create_renderer(ctx, std::move(prepared), options);
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -52,8 +52,10 @@ struct BenchPlan {
 // Throws InputError for an unknown group or a missing bunny file (when its group is asked for).
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan);
 
-// Renders `warmup` untimed frames, then `frames` timed ones, each submitted alone and waited for.
-BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames);
+// Renders `warmup` untimed frames, then `frames` timed ones, each submitted alone and waited for,
+// into a colour target of `color_format` (kColorFormat8 or kColorFormat).
+BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames,
+                      VkFormat color_format);
 
 // What a VkPipelineCache holds and saves on this driver: the four variants' pipelines created into an
 // empty cache, its data size, then created again from a cache made from that data (times in ms).

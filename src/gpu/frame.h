@@ -9,15 +9,16 @@
 
 namespace shadelab {
 
-// Float colour (kColorFormat), depth, and optionally the primitive-ID attachment (kIdFormat).
+// Colour (kColorFormat, float, or kColorFormat8), depth, and optionally the primitive-ID attachment (kIdFormat).
 struct RenderTarget {
     VkExtent2D extent{};
+    VkFormat color_format = kColorFormat;
     Image color;
     Image ids;  // image == VK_NULL_HANDLE without IDs
     Image depth;
 };
 
-RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids);
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format = kColorFormat);
 void destroy_target(const Context& ctx, RenderTarget& target);
 
 // Two timestamps and one pipeline-statistics query (vertex and fragment shader invocations) per frame.

@@ -129,7 +129,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     dynamic_state.dynamicStateCount = uint32_t(dynamic.size());
     dynamic_state.pDynamicStates = dynamic.data();
 
-    std::array<VkFormat, 2> color_formats{kColorFormat, kIdFormat};
+    std::array<VkFormat, 2> color_formats{key.color_format, kIdFormat};
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = attachment_count;
     rendering.pColorAttachmentFormats = color_formats.data();

@@ -26,9 +26,13 @@ struct PipelineKey {
     int light_count = 1;                   // 0..SHADELAB_MAX_LIGHTS
     uint32_t terms = SHADELAB_TERM_ALL;    // SHADELAB_TERM_* bits
     bool write_ids = false;                // a second colour attachment, R32G32_UINT (object + 1, primitive)
+    VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;  // kColorFormat or kColorFormat8
 };
 
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // linear float: NaN stays visible
+// 8 bits per channel, linear: what a display frame needs, a quarter of the float target's bytes per
+// pixel for lavapipe to clear, write and store. glmark2's off-screen target is RGBA8 too.
+inline constexpr VkFormat kColorFormat8 = VK_FORMAT_R8G8B8A8_UNORM;
 inline constexpr VkFormat kIdFormat = VK_FORMAT_R32G32_UINT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 

@@ -17,20 +17,23 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
         throw InputError("at most " + std::to_string(SHADELAB_MAX_LIGHTS) + " lights are supported");
 
+    if (options.color_format != kColorFormat && options.color_format != kColorFormat8)
+        throw EnvironmentError("internal: unsupported colour target format");
     Renderer r;
     r.ctx = &ctx;
     r.scene = std::move(scene);
     r.options = options;
     try {
         r.layout = create_pipeline_layout(ctx);
-        PipelineKey key{options.shading, int(r.scene.scene.lights.size()), options.terms, options.write_ids};
+        PipelineKey key{options.shading, int(r.scene.scene.lights.size()), options.terms, options.write_ids, options.color_format};
         r.pipeline = create_pipeline(ctx, r.layout, key, ShaderCode{options.vert_spirv, options.frag_spirv});
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
-        r.target = create_target(ctx, {options.width, options.height}, options.write_ids);
+        r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
         r.queries = create_queries(ctx);
         const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
-        r.color_readback = create_buffer(ctx, pixels * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
+        r.color_readback = create_buffer(ctx, pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -111,7 +114,13 @@ Readback read_back(Renderer& r) {
     });
     Readback out;
     out.color = ImageF(int(r.options.width), int(r.options.height));
-    std::memcpy(out.color.pixels.data(), r.color_readback.mapped, out.color.pixels.size() * sizeof(glm::vec4));
+    if (r.options.color_format == kColorFormat8) {
+        const auto* bytes = static_cast<const uint8_t*>(r.color_readback.mapped);
+        for (size_t i = 0; i < out.color.pixels.size(); ++i)
+            out.color.pixels[i] = glm::vec4(bytes[4 * i], bytes[4 * i + 1], bytes[4 * i + 2], bytes[4 * i + 3]) / 255.0f;
+    } else {
+        std::memcpy(out.color.pixels.data(), r.color_readback.mapped, out.color.pixels.size() * sizeof(glm::vec4));
+    }
     if (r.options.write_ids) {
         out.ids.resize(out.color.pixels.size());
         std::memcpy(out.ids.data(), r.id_readback.mapped, out.ids.size() * sizeof(glm::uvec2));

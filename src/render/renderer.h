@@ -14,6 +14,9 @@ struct RenderOptions {
     Shading shading = Shading::Phong;
     uint32_t terms = SHADELAB_TERM_ALL;
     bool write_ids = false;  // also render the (object + 1, primitive) attachment, for the oracle
+    // kColorFormat (float; NaN and values above 1 stay visible to the metrics) or kColorFormat8 (what a
+    // displayed frame needs: `bench` measures it by default). read_back gives floats either way.
+    VkFormat color_format = kColorFormat;
     std::vector<uint32_t> vert_spirv;  // run-time compiled replacements for the variant's shaders
     std::vector<uint32_t> frag_spirv;  // (gpu/glsl_compiler.h); empty keeps the embedded ones
 };
@@ -42,7 +45,7 @@ struct FrameTimes {
 };
 
 struct Readback {
-    ImageF color;                   // linear float, straight from the render target
+    ImageF color;                   // linear float, straight from the float target, or bytes / 255
     std::vector<glm::uvec2> ids;    // per pixel (object + 1, primitive); empty without write_ids
 };
 
