@@ -7,9 +7,11 @@
 #include "app/compare_command.h"
 #include "app/render_command.h"
 #include "app/view_command.h"
+#include "util/allocator.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
+    shadelab::keep_freed_memory();
     CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
     app.require_subcommand(1);
     shadelab::RenderArgs render;
