@@ -105,7 +105,7 @@ target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig:
 target_compile_definitions(shadelab_view PRIVATE SHADELAB_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 shadelab_warnings(shadelab_view)
 
-add_executable(shadelab src/app/main.cpp)
+add_executable(shadelab src/app/main.cpp src/util/allocator.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)

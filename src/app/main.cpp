@@ -11,7 +11,7 @@
 #include "util/error.h"
 
 int main(int argc, char** argv) {
-    shadelab::keep_freed_memory();
+    shadelab::apply_malloc_tunables(argv);
     CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
     app.require_subcommand(1);
     shadelab::RenderArgs render;

@@ -1,17 +1,24 @@
-// Process-wide allocator settings for a renderer on lavapipe.
+// Process-wide allocator settings for a renderer on lavapipe, where the page faults of fresh memory,
+// not the drawing, are much of the cost.
 #pragma once
-#include <malloc.h>
 
 namespace shadelab {
 
-// lavapipe allocates and frees its per-frame vertex and binning storage (megabytes) every frame. With
-// glibc's defaults the freed memory goes back to the kernel (heap trimming, or munmap of chunks above
-// the mmap threshold), so each frame faults the same pages in again: 151,549 page faults for 320 bunny
-// frames, against 21,187 with these settings. Keeping freed memory in the heap costs at most the
-// largest frame's storage, which the next frame needs again anyway.
-inline void keep_freed_memory() {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed value
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-}
+// The glibc malloc tunables shadelab runs with, and why (figures on the development machine, whose
+// page faults cost about 12 us each):
+//  - trim_threshold, mmap_threshold: lavapipe allocates and frees megabytes of vertex and binning
+//    storage every frame. With glibc's defaults the freed memory goes back to the kernel, so each
+//    frame faults the same pages in again: 332 page faults per bunny frame, 0 with these settings
+//    (CPU time per frame 21.8 -> 14.9 ms).
+//  - hugetlb=1: malloc asks for transparent huge pages, so a fresh 4 MiB render target or readback
+//    buffer is two faults instead of a thousand: a cold `render` at 512x512 faults 5,234 times
+//    instead of 10,634, and its readback takes 1.8 ms instead of 32.
+inline constexpr const char* kMallocTunables =
+    "glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold=33554432:glibc.malloc.hugetlb=1";
+
+// Tunables are read only when a process starts, so the first start sets GLIBC_TUNABLES (keeping any
+// the user set) and executes itself again, once: about a millisecond. Returns only if it did not re-execute
+// (already tuned, SHADELAB_NO_TUNE=1 set, or exec failed); argv must be main's.
+void apply_malloc_tunables(char** argv);
 
 } // namespace shadelab
