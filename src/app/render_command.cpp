@@ -1,5 +1,7 @@
 #include "app/render_command.h"
 
+#include <chrono>
+
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
@@ -48,6 +50,15 @@ bool validation_from_env() {
 } // namespace
 
 int run_render(const RenderArgs& a) {
+    // Where a cold start goes, for --stats: each phase's wall time in ms.
+    using Clock = std::chrono::steady_clock;
+    auto last = Clock::now();
+    nlohmann::json phases;
+    auto phase = [&](const char* name) {
+        const auto now = Clock::now();
+        phases[name] = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+    };
     RenderOptions options;
     parse_size(a.size, options.width, options.height);
     PreparedScene scene = load_prepared(a.scene);
@@ -63,16 +74,22 @@ int run_render(const RenderArgs& a) {
     size_t triangles = 0;
     for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
 
+    phase("scene_ms");
     Context ctx = create_context({a.device, validation_from_env(), {}, {}});
+    phase("context_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
     try {
         Renderer renderer = create_renderer(ctx, std::move(scene), options);
+        phase("renderer_ms");
         try {
             FrameTimes times = render_frames(renderer, a.frames);
+            phase("frames_ms");
             Readback image = read_back(renderer);
             nan_pixels = count_nonfinite(image.color);
+            phase("readback_ms");
             write_png(a.output, image.color, encoding);
+            phase("png_ms");
             // With more than one frame the first carries the shader JIT: report it apart.
             const double first_ms = times.wall_ms.front();
             if (times.wall_ms.size() > 1) {
@@ -94,7 +111,8 @@ int run_render(const RenderArgs& a) {
                      {"fragment_invocations", times.fragment_invocations},
                      {"nan_pixels", nan_pixels},
                      {"encoding", a.encoding},
-                     {"output", a.output}};
+                     {"output", a.output},
+                     {"phases", phases}};
         } catch (...) {
             destroy_renderer(renderer);
             throw;
