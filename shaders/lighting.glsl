@@ -25,11 +25,11 @@ vec3 light_vector(LightData light, vec3 P) {
 }
 
 // The model at world-space point P with unit normal N, for one object's material.
-vec3 illuminate(vec3 P, vec3 N, ObjectData object) {
-    vec3 ma = object.ambient.rgb;
-    vec3 md = object.diffuse.rgb;
-    vec3 ms = object.specular.rgb;
-    float n = object.specular.w;
+vec3 illuminate(vec3 P, vec3 N, Material material) {
+    vec3 ma = material.ambient.rgb;
+    vec3 md = material.diffuse.rgb;
+    vec3 ms = material.specular.rgb;
+    float n = material.specular.w;
     vec3 V = safe_normalize(frame.eye.xyz - P);
     vec3 I = vec3(0.0);
     for (int i = 0; i < LIGHT_COUNT; ++i) {

@@ -24,18 +24,24 @@ layout(set = 0, binding = SHADELAB_BINDING_FRAME, std140) uniform FrameData {
 struct ObjectData {
     mat4 model;
     mat4 normal_matrix;  // inverse transpose of the model's upper 3x3, computed on the CPU in double
-    vec4 ambient;        // ma
-    vec4 diffuse;        // md
-    vec4 specular;       // ms in rgb, shininess n in w
 };
 
 layout(set = 0, binding = SHADELAB_BINDING_OBJECTS, std430) readonly buffer Objects {
     ObjectData objects[];
 };
 
-// The object being drawn, pushed before each draw. A push constant rather than a flat varying (or
-// gl_InstanceIndex passed on): it is uniform over the draw, so the fragment stage reads the material
-// without one more interpolated attribute per triangle, which lavapipe's setup and binning pay for.
+struct Material {
+    vec4 ambient;   // ma
+    vec4 diffuse;   // md
+    vec4 specular;  // ms in rgb, shininess n in w
+};
+
+// The object being drawn and its material, pushed before each draw (mirrors DrawData in
+// src/gpu/scene_gpu.h). Push constants, because they are uniform over the draw: the index needs no
+// flat varying, which lavapipe's triangle setup and binning pay for on every triangle, and the
+// material no storage-buffer read per pixel, which lavapipe gathers lane by lane (Phong's full-screen
+// quad at 800x600 took 8.4 ms reading it from the objects buffer, 4.9 ms with constants).
 layout(push_constant) uniform DrawData {
+    Material material;
     uint object;
 } draw;

@@ -47,9 +47,9 @@ PipelineLayout create_pipeline_layout(const Context& ctx) {
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = 1;
     info.pSetLayouts = &out.set_layout;
-    const VkPushConstantRange object_index{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(uint32_t)};
+    const VkPushConstantRange draw{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, kDrawDataSize};
     info.pushConstantRangeCount = 1;
-    info.pPushConstantRanges = &object_index;
+    info.pPushConstantRanges = &draw;
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &out.layout));
     return out;
 }

@@ -11,8 +11,9 @@
 
 namespace shadelab {
 
-// Set 0: the frame's uniform buffer (binding 0) and the objects' storage buffer (binding 1); and a
-// push constant, the index of the object being drawn (DrawData in scene.glsl).
+// Set 0: the frame's uniform buffer (binding 0) and the objects' storage buffer (binding 1); and the
+// push constants of each draw, its material and object index (DrawData in scene.glsl and scene_gpu.h).
+inline constexpr uint32_t kDrawDataSize = 52;
 struct PipelineLayout {
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;

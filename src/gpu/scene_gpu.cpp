@@ -58,9 +58,15 @@ ObjectData object_data(const PreparedObject& o) {
     ObjectData d;
     d.model = glm::mat4(o.model);
     d.normal_matrix = glm::mat4(glm::mat3(o.normal_matrix));
+    return d;
+}
+
+DrawData draw_data(const PreparedObject& o, uint32_t index) {
+    DrawData d;
     d.ambient = rgb(o.material.ambient);
     d.diffuse = rgb(o.material.diffuse);
     d.specular = rgb(o.material.specular, o.material.shininess);
+    d.object = index;
     return d;
 }
 
@@ -83,7 +89,10 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
     GpuScene g;
     g.shading = shading;
     try {
-        for (const PreparedObject& o : scene.objects) g.meshes.push_back(upload_mesh(ctx, o, shading));
+        for (const PreparedObject& o : scene.objects) {
+            g.meshes.push_back(upload_mesh(ctx, o, shading));
+            g.meshes.back().draw = draw_data(o, uint32_t(g.meshes.size() - 1));
+        }
 
         FrameData frame = frame_data(scene.scene, aspect);
         g.frame = create_buffer_with(ctx, &frame, sizeof(frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);

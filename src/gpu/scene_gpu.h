@@ -1,6 +1,7 @@
 // A prepared scene in GPU memory: vertex and index buffers per object, the frame's uniform buffer,
 // the objects' storage buffer, and the descriptor set that binds them.
 #pragma once
+#include <cstddef>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -11,7 +12,7 @@
 
 namespace shadelab {
 
-// std140/std430 mirrors of scene.glsl's FrameData and ObjectData.
+// std140/std430 mirrors of scene.glsl's FrameData, ObjectData and DrawData.
 struct LightData {
     glm::vec4 position;  // w = 1: point light at xyz; w = 0: directional, xyz = -direction
     glm::vec4 ambient, diffuse, specular;
@@ -24,16 +25,22 @@ struct FrameData {
 struct ObjectData {
     glm::mat4 model;
     glm::mat4 normal_matrix;
+};
+// The push constants of one draw: the object's material and its index into the objects buffer.
+struct DrawData {
     glm::vec4 ambient, diffuse;
     glm::vec4 specular;  // rgb: ms, w: shininess
+    uint32_t object = 0;
 };
-static_assert(sizeof(LightData) == 64 && sizeof(FrameData) == 80 + 64 * SHADELAB_MAX_LIGHTS && sizeof(ObjectData) == 176);
+static_assert(sizeof(LightData) == 64 && sizeof(FrameData) == 80 + 64 * SHADELAB_MAX_LIGHTS && sizeof(ObjectData) == 128);
+static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataSize);
 
 struct GpuMesh {
     Buffer vertices;
     Buffer indices;       // empty for flat meshes, which are drawn de-indexed
     uint32_t count = 0;   // indices, or vertices when there are no indices
     bool mirrored = false;
+    DrawData draw;        // pushed before its draw
 };
 
 struct GpuScene {
@@ -49,6 +56,7 @@ struct GpuScene {
 LightData light_data(const Light& light);
 FrameData frame_data(const Scene& scene, double aspect);
 ObjectData object_data(const PreparedObject& object);
+DrawData draw_data(const PreparedObject& object, uint32_t index);
 
 // The flat variant's vertex stream: three vertices per triangle, each {position, face normal, centroid}.
 std::vector<float> flat_vertices(const Mesh& mesh);

@@ -72,6 +72,7 @@ void update_uniforms(Renderer& r) {
     for (size_t i = 0; i < r.scene.objects.size(); ++i) {
         const ObjectData object = object_data(r.scene.objects[i]);
         std::memcpy(static_cast<ObjectData*>(r.gpu.objects.mapped) + i, &object, sizeof(object));
+        r.gpu.meshes[i].draw = draw_data(r.scene.objects[i], uint32_t(i));
     }
 }
 
