@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // The viewer's "show edges" overlay: the same clip position as every variant's vertex shader, so the
 // lines lie exactly on the triangles' edges. Only the position attribute is read, so one shader serves
-// the indexed layouts and the flat variant's de-indexed one.
+// every variant's vertex layout.
 #include "scene.glsl"
 
 layout(location = 0) in vec3 in_position;

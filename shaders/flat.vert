@@ -1,8 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Flat shading: one face normal per triangle, the model evaluated at the triangle's centroid.
-// The mesh is de-indexed, so the three vertices of a triangle carry the same face normal and centroid,
-// and the fragment shader takes the provoking vertex's colour unchanged.
+// Each triangle's provoking (first) vertex is its own and carries its face normal and centroid
+// (flat_mesh in src/gpu/scene_gpu.h); the fragment shader takes that vertex's colour unchanged.
 #include "lighting.glsl"
 
 layout(location = 0) in vec3 in_position;

@@ -86,9 +86,11 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int l
     for (const PreparedObject& o : prepared.objects) {
         const uint64_t tris = o.mesh.triangle_count();
         row.triangles += tris;
-        // As scene_gpu.cpp uploads them: flat de-indexed at 9 floats a vertex, the others indexed at 6.
+        // As scene_gpu.cpp uploads them: flat_mesh's 9 floats a vertex, the others 6.
         if (variant.shading == Shading::Flat) {
-            row.vertex_bytes += tris * 3 * 9 * sizeof(float);
+            const FlatMesh f = flat_mesh(o.mesh);
+            row.vertex_bytes += f.vertices.size() * sizeof(float);
+            row.index_bytes += f.indices.size() * sizeof(uint32_t);
         } else {
             row.vertex_bytes += o.mesh.positions.size() * 6 * sizeof(float);
             row.index_bytes += o.mesh.indices.size() * sizeof(uint32_t);

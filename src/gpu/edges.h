@@ -10,7 +10,7 @@ namespace shadelab {
 // True if the device can draw polygons as lines (fillModeNonSolid; the context enables it when present).
 bool edges_supported(const Context& ctx);
 
-// A line-mode pipeline with the scene's layout; `flat_layout` for the flat variant's de-indexed vertices.
+// A line-mode pipeline with the scene's layout; `flat_layout` for the flat variant's 9-float vertices.
 // Throws EnvironmentError on failure.
 VkPipeline create_edges_pipeline(const Context& ctx, const PipelineLayout& layout, bool flat_layout);
 

@@ -87,7 +87,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main", &spec_info};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main", &spec_info};
 
-    // Flat meshes are de-indexed and carry the triangle's centroid as a third attribute.
+    // Flat meshes carry the face normal and the triangle's centroid (flat_mesh in scene_gpu.h).
     const bool flat = key.shading == Shading::Flat;
     VkVertexInputBindingDescription binding{0, uint32_t((flat ? 9 : 6) * sizeof(float)), VK_VERTEX_INPUT_RATE_VERTEX};
     std::array<VkVertexInputAttributeDescription, 3> attributes{{

@@ -15,10 +15,11 @@ GpuMesh upload_mesh(const Context& ctx, const PreparedObject& object, Shading sh
     m.mirrored = object.mirrored;
     const Mesh& mesh = object.mesh;
     if (shading == Shading::Flat) {
-        std::vector<float> v = flat_vertices(mesh);
-        m.count = uint32_t(mesh.indices.size());
+        const FlatMesh f = flat_mesh(mesh);
+        m.count = uint32_t(f.indices.size());
         if (m.count == 0) return m;
-        m.vertices = create_buffer_with(ctx, v.data(), v.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        m.vertices = create_buffer_with(ctx, f.vertices.data(), f.vertices.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        m.indices = create_buffer_with(ctx, f.indices.data(), f.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         return m;
     }
     std::vector<float> v;
@@ -70,18 +71,44 @@ DrawData draw_data(const PreparedObject& o, uint32_t index) {
     return d;
 }
 
-std::vector<float> flat_vertices(const Mesh& mesh) {
-    std::vector<float> v;
-    v.reserve(mesh.indices.size() * 9);
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const glm::vec3& p0 = mesh.positions[mesh.indices[t]];
-        const glm::vec3& p1 = mesh.positions[mesh.indices[t + 1]];
-        const glm::vec3& p2 = mesh.positions[mesh.indices[t + 2]];
-        const glm::vec3 n = face_normal(p0, p1, p2);
-        const glm::vec3 c = (p0 + p1 + p2) / 3.0f;
-        for (const glm::vec3* p : {&p0, &p1, &p2}) v.insert(v.end(), {p->x, p->y, p->z, n.x, n.y, n.z, c.x, c.y, c.z});
+FlatMesh flat_mesh(const Mesh& mesh) {
+    const size_t triangles = mesh.indices.size() / 3;
+    FlatMesh f;
+    f.vertices.reserve(triangles * 9 * 11 / 10);
+    f.indices.reserve(triangles * 3);
+    // Vertex t is triangle t's provoking vertex; `at[i]` is a flat vertex at mesh vertex i's position.
+    constexpr uint32_t kNone = UINT32_MAX;
+    std::vector<uint32_t> at(mesh.positions.size(), kNone);
+    std::vector<uint8_t> first(triangles, 0);  // which corner triangle t starts from
+    auto push = [&](const glm::vec3& p, const glm::vec3& n, const glm::vec3& c) {
+        f.vertices.insert(f.vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z, c.x, c.y, c.z});
+    };
+    for (size_t t = 0; t < triangles; ++t) {
+        const uint32_t* idx = &mesh.indices[3 * t];
+        // Start from a corner no flat vertex stands on yet, so that fewer corners need one added.
+        uint8_t k = 0;
+        while (k < 3 && at[idx[k]] != kNone) ++k;
+        if (k == 3) k = 0;
+        first[t] = k;
+        const glm::vec3& p0 = mesh.positions[idx[0]];
+        const glm::vec3& p1 = mesh.positions[idx[1]];
+        const glm::vec3& p2 = mesh.positions[idx[2]];
+        push(mesh.positions[idx[k]], face_normal(p0, p1, p2), (p0 + p1 + p2) / 3.0f);
+        if (at[idx[k]] == kNone) at[idx[k]] = uint32_t(t);
     }
-    return v;
+    for (size_t t = 0; t < triangles; ++t) {
+        const uint32_t* idx = &mesh.indices[3 * t];
+        f.indices.push_back(uint32_t(t));
+        for (int j = 1; j < 3; ++j) {  // the other corners, in winding order
+            const uint32_t i = idx[(first[t] + j) % 3];
+            if (at[i] == kNone) {  // no triangle starts here: a vertex for its position only
+                at[i] = uint32_t(f.vertices.size() / 9);
+                push(mesh.positions[i], glm::vec3(0), glm::vec3(0));
+            }
+            f.indices.push_back(at[i]);
+        }
+    }
+    return f;
 }
 
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,

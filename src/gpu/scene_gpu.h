@@ -37,7 +37,7 @@ static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataS
 
 struct GpuMesh {
     Buffer vertices;
-    Buffer indices;       // empty for flat meshes, which are drawn de-indexed
+    Buffer indices;
     uint32_t count = 0;   // indices, or vertices when there are no indices
     bool mirrored = false;
     DrawData draw;        // pushed before its draw
@@ -58,8 +58,17 @@ FrameData frame_data(const Scene& scene, double aspect);
 ObjectData object_data(const PreparedObject& object);
 DrawData draw_data(const PreparedObject& object, uint32_t index);
 
-// The flat variant's vertex stream: three vertices per triangle, each {position, face normal, centroid}.
-std::vector<float> flat_vertices(const Mesh& mesh);
+// The flat variant's mesh: vertices {position, face normal, centroid}, and triangles in the mesh's order,
+// each rotated (keeping its winding) so that its first index, the provoking vertex whose flat outputs
+// the rasteriser keeps, is a vertex of its own that carries its face normal and centroid. The other two
+// corners reuse a vertex at the same position (another triangle's, or one added for it), so the mesh has
+// about one vertex per triangle instead of de-indexing's three: the bunny's vertex shader runs 81,446
+// times instead of 208,998.
+struct FlatMesh {
+    std::vector<float> vertices;  // 9 floats a vertex
+    std::vector<uint32_t> indices;
+};
+FlatMesh flat_mesh(const Mesh& mesh);
 
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect);
