@@ -11,7 +11,7 @@
 #include "util/error.h"
 
 int main(int argc, char** argv) {
-    shadelab::apply_malloc_tunables(argv);
+    shadelab::tune_allocator();
     CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
     app.require_subcommand(1);
     shadelab::RenderArgs render;

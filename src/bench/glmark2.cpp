@@ -68,14 +68,6 @@ std::vector<Glmark2Result> run_glmark2(const std::vector<std::string>& shadings,
         throw EnvironmentError("glmark2 side-by-side: Xvfb " + name + " did not start");
     }
 
-    // glmark2 runs as it ships: with the malloc tunables the user started shadelab with, not the ones
-    // shadelab sets for itself (util/allocator.h).
-    const char* ours = std::getenv("GLIBC_TUNABLES");
-    const std::string saved = ours ? ours : "";
-    if (const char* user = std::getenv("SHADELAB_USER_GLIBC_TUNABLES")) {
-        if (*user) setenv("GLIBC_TUNABLES", user, 1);
-        else unsetenv("GLIBC_TUNABLES");
-    }
     std::vector<Glmark2Result> out;
     static const std::regex result_line(R"((\[shading\][^\n]*FPS:\s*([0-9.]+)\s*FrameTime:\s*([0-9.]+)\s*ms))");
     for (const std::string& s : shadings) {
@@ -97,7 +89,6 @@ std::vector<Glmark2Result> run_glmark2(const std::vector<std::string>& shadings,
         }
         out.push_back(r);
     }
-    if (ours) setenv("GLIBC_TUNABLES", saved.c_str(), 1);
     stop();
     return out;
 }

@@ -2,23 +2,30 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <string>
 
+#include <malloc.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 namespace shadelab {
 
-void apply_malloc_tunables(char** argv) {
+void tune_allocator() {
     const char* opt_out = std::getenv("SHADELAB_NO_TUNE");
     if (opt_out && std::strcmp(opt_out, "0") != 0) return;
-    const char* current = std::getenv("GLIBC_TUNABLES");
-    if (current && std::strstr(current, "glibc.malloc.hugetlb")) return;  // tuned already, by us or the user
-    // What the user had, for the programs `bench` runs beside shadelab (glmark2), which run as they ship.
-    setenv("SHADELAB_USER_GLIBC_TUNABLES", current ? current : "", 1);
-    std::string value = current && *current ? std::string(current) + ":" + kMallocTunables : kMallocTunables;
-    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
-    execv("/proc/self/exe", argv);
-    // exec failed (no /proc, say): carry on with the defaults.
+    mallopt(M_ARENA_MAX, 1);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest; larger blocks are mapped and unmapped alone
+    // Grow the heap once, by far more than a frame needs, and ask for huge pages over all of it: pages
+    // are only faulted in where they are touched, so the unused address space costs nothing.
+    constexpr size_t kPad = size_t(256) << 20;
+    mallopt(M_TOP_PAD, int(kPad));
+    char* before = static_cast<char*>(sbrk(0));
+    void* volatile block = std::malloc(size_t(16) << 20);  // below the mmap threshold: from the heap;
+                                                           // volatile, or the compiler drops the pair
+    char* after = static_cast<char*>(sbrk(0));
+    std::free(block);                              // and stays there, below the trim threshold
+    mallopt(M_TOP_PAD, 0);
+    if (after > before) madvise(before, size_t(after - before), MADV_HUGEPAGE);  // advice: failure is harmless
 }
 
 } // namespace shadelab
