@@ -40,7 +40,7 @@ struct Material {
 // src/gpu/scene_gpu.h). Push constants, because they are uniform over the draw: the index needs no
 // flat varying, which lavapipe's triangle setup and binning pay for on every triangle, and the
 // material no storage-buffer read per pixel, which lavapipe gathers lane by lane (Phong's full-screen
-// quad at 800x600 took 8.4 ms reading it from the objects buffer, 4.9 ms with constants).
+// quad at 800x600: 7.5 ms reading it from the objects buffer, 5.8 ms from push constants).
 layout(push_constant) uniform DrawData {
     Material material;
     uint object;

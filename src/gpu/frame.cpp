@@ -7,7 +7,6 @@ namespace shadelab {
 RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format) {
     RenderTarget t;
     t.extent = extent;
-    t.color_format = color_format;
     try {
         t.color = create_image(ctx, extent, color_format,
                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);

@@ -12,7 +12,6 @@ namespace shadelab {
 // Colour (kColorFormat, float, or kColorFormat8), depth, and optionally the primitive-ID attachment (kIdFormat).
 struct RenderTarget {
     VkExtent2D extent{};
-    VkFormat color_format = kColorFormat;
     Image color;
     Image ids;  // image == VK_NULL_HANDLE without IDs
     Image depth;
@@ -43,8 +42,8 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
                   VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
 
-// Draws every mesh of `scene` (front face and the object-index push constant per object) with the
-// pipeline and descriptor set already bound, inside a rendering pass. record_frame and the viewer's
+// Draws every mesh of `scene` (per object: front face, and its material and index as push constants)
+// with the pipeline and descriptor set already bound, inside a rendering pass. record_frame and the viewer's
 // edges share it.
 void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene, const PipelineLayout& layout);
 
