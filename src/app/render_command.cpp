@@ -1,6 +1,7 @@
 #include "app/render_command.h"
 
 #include <chrono>
+#include <future>
 
 #include <cstdio>
 #include <cstdlib>
@@ -79,6 +80,9 @@ int run_render(const RenderArgs& a) {
     phase("context_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
+    // The PNG is encoded on a thread of its own while Vulkan shuts down: neither needs the other.
+    std::future<void> png;
+    double png_ms = 0;
     try {
         Renderer renderer = create_renderer(ctx, std::move(scene), options);
         phase("renderer_ms");
@@ -88,8 +92,11 @@ int run_render(const RenderArgs& a) {
             Readback image = read_back(renderer);
             nan_pixels = count_nonfinite(image.color);
             phase("readback_ms");
-            write_png(a.output, image.color, encoding);
-            phase("png_ms");
+            png = std::async(std::launch::async, [&a, &png_ms, encoding, color = std::move(image.color)] {
+                const auto t0 = Clock::now();
+                write_png(a.output, color, encoding);
+                png_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            });
             // With more than one frame the first carries the shader JIT: report it apart.
             const double first_ms = times.wall_ms.front();
             if (times.wall_ms.size() > 1) {
@@ -111,8 +118,7 @@ int run_render(const RenderArgs& a) {
                      {"fragment_invocations", times.fragment_invocations},
                      {"nan_pixels", nan_pixels},
                      {"encoding", a.encoding},
-                     {"output", a.output},
-                     {"phases", phases}};
+                     {"output", a.output}};
         } catch (...) {
             destroy_renderer(renderer);
             throw;
@@ -123,6 +129,11 @@ int run_render(const RenderArgs& a) {
         throw;
     }
     destroy_context(ctx);
+    phase("teardown_ms");
+    png.get();  // rethrows a failure to write
+    phase("png_wait_ms");
+    phases["png_ms"] = png_ms;
+    stats["phases"] = phases;
 
     if (a.stats) std::printf("%s\n", stats.dump(2).c_str());
     if (int n = validation_message_count(); n > 0) {
