@@ -67,7 +67,14 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& q) {
     return r;
 }
 
-void draw_meshes(VkCommandBuffer cmd, const GpuScene& scene, const PipelineLayout& layout) {
+void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, const PipelineLayout& layout,
+                 VkPipeline pipeline) {
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
     for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
         const GpuMesh& m = scene.meshes[i];
         if (m.count == 0) continue;
@@ -131,13 +138,7 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
 
     if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
     vkCmdBeginRendering(cmd, &rendering);
-    VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, target.extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
-    draw_meshes(cmd, scene, layout);
+    draw_meshes(cmd, target.extent, scene, layout, pipeline);
     vkCmdEndRendering(cmd);
     if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
 
