@@ -23,6 +23,7 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(glslang CONFIG REQUIRED)  # after Threads, which its config needs
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(ZLIB REQUIRED)                           # stb_image_write's deflate (src/image/image.cpp)
 find_package(glfw3 REQUIRED)                          # the viewer's window
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev 1.86, with its backends
 find_package(meshoptimizer CONFIG REQUIRED)
@@ -80,12 +81,13 @@ add_library(shadelab_core STATIC
   src/bench/glmark2.cpp
   src/app/bench_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # stb_image_write is compiled in image.cpp; its warnings are its own
 # Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
 set_source_files_properties(src/app/compare_command.cpp src/app/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
-    glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::STB Threads::Threads
+    glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits ZLIB::ZLIB Threads::Threads
     meshoptimizer::meshoptimizer)
 shadelab_warnings(shadelab_core)
 # glslang is built without RTTI, so UBSan's vptr check (in the asan preset) cannot see its types.

@@ -18,6 +18,19 @@ TEST(Image, LinearEncodingIsRound255I) {
     EXPECT_EQ(encode_channel(std::numeric_limits<float>::quiet_NaN(), Encoding::Linear), 0);
 }
 
+// The encoder rounds without std::lround; at every boundary between two codes (the float nearest
+// (k + 0.5) / 255 and its neighbours on both sides) it must still agree with lround(255 v).
+TEST(Image, LinearEncodingRoundsAsLroundAtEveryBoundary) {
+    for (int k = 0; k < 255; ++k) {
+        float v = float((k + 0.5) / 255.0);
+        for (int step = 0; step < 3; ++step) v = std::nextafter(v, 0.0f);
+        for (int i = 0; i < 7; ++i, v = std::nextafter(v, 1.0f))
+            ASSERT_EQ(encode_channel(v, Encoding::Linear), std::lround(255.0 * double(v))) << "k " << k << " v " << v;
+    }
+    EXPECT_EQ(encode_channel(std::numeric_limits<float>::denorm_min(), Encoding::Linear), 0);
+    EXPECT_EQ(encode_channel(std::numeric_limits<float>::infinity(), Encoding::Linear), 0);  // non-finite
+}
+
 TEST(Image, SrgbEncodingFollowsTheStandardCurve) {
     EXPECT_EQ(encode_channel(0.0f, Encoding::Srgb), 0);
     EXPECT_EQ(encode_channel(1.0f, Encoding::Srgb), 255);

@@ -6,7 +6,7 @@ packages="
   cmake ninja-build g++ pkg-config
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
-  libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+  libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev zlib1g-dev
   xvfb libx11-dev
   libgtest-dev clang libclang-rt-14-dev
   python3-matplotlib
