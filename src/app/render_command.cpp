@@ -62,21 +62,34 @@ int run_render(const RenderArgs& a) {
     };
     RenderOptions options;
     parse_size(a.size, options.width, options.height);
-    PreparedScene scene = load_prepared(a.scene);
-    options.shading = scene.scene.shading;
-    if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
-        throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
-    const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
-    // "tessellation": "auto" depends on the variant and the image size, known only now.
-    bool any_auto = false;
-    for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
-    if (any_auto) scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)));
-
+    // Vulkan starts on a thread of its own (the loader, every installed driver, LLVM: most of a cold
+    // start) while this one reads and meshes the scene. A bad scene is still reported as such, after
+    // the context is closed again, whatever the context made of its own start.
+    std::future<Context> starting =
+        std::async(std::launch::async, [&a] { return create_context({a.device, validation_from_env(), {}, {}}); });
+    PreparedScene scene;
     size_t triangles = 0;
-    for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
-
+    try {
+        scene = load_prepared(a.scene);
+        options.shading = scene.scene.shading;
+        if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
+            throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        // "tessellation": "auto" depends on the variant and the image size, known only now.
+        bool any_auto = false;
+        for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
+        if (any_auto) scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)));
+        for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
+    } catch (...) {
+        try {
+            Context started = starting.get();
+            destroy_context(started);
+        } catch (...) {
+        }
+        throw;
+    }
+    const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
     phase("scene_ms");
-    Context ctx = create_context({a.device, validation_from_env(), {}, {}});
+    Context ctx = starting.get();
     phase("context_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
