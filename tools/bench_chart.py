@@ -1,6 +1,9 @@
 #!/usr/bin/python3
-"""Charts for `shadelab bench`: frame time against triangles and against pixels, log-log, with the
-least-squares slope of log(ms) on log(x) per variant. Usage: bench_chart.py bench.json OUT_DIR"""
+"""Charts for `shadelab bench`: frame time against triangles and against pixels, log-log, per variant:
+the least-squares slope of log(ms) on log(x) (whole sweep and upper half), below 1 wherever a fixed
+cost per frame weighs; the straight line ms = a + b*x fitted by least squares, with its R^2; and the
+steepest log-log slope between two neighbouring points, above 1 where a step or a super-linear
+region would be. Usage: bench_chart.py bench.json OUT_DIR"""
 import json
 import math
 import os
@@ -22,6 +25,24 @@ def slope(xs, ys):
     mx, my = sum(lx) / n, sum(ly) / n
     sxx = sum((a - mx) ** 2 for a in lx)
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
+
+
+def linear_fit(xs, ys):
+    """ms = a + b*x by least squares; returns a, b and R^2."""
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+    a = my - b * mx
+    ss_res = sum((y - (a + b * x)) ** 2 for x, y in zip(xs, ys))
+    ss_tot = sum((y - my) ** 2 for y in ys)
+    return a, b, 1 - ss_res / ss_tot if ss_tot > 0 else float("nan")
+
+
+def steepest_step(xs, ys):
+    """The largest log-log slope between neighbouring points, and the pair it lies between."""
+    steps = [(slope(xs[i:i + 2], ys[i:i + 2]), xs[i], xs[i + 1]) for i in range(len(xs) - 1)]
+    return max(steps)
 
 
 def series(results, group, key):
@@ -54,8 +75,18 @@ def main():
             # The upper half of the sweep, where the fixed cost per frame weighs least.
             half = pts[len(pts) // 2:]
             k_top = slope([p[0] for p in half], [p[1] for p in half]) if len(half) >= 2 else float("nan")
-            slopes.setdefault(group, {})[shading] = {"slope": k, "slope_upper_half": k_top}
-            ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f} (upper half {k_top:.2f})")
+            a, b, r2 = linear_fit(xs, ys)
+            step, step_from, step_to = steepest_step(xs, ys)
+            slopes.setdefault(group, {})[shading] = {
+                "slope": k, "slope_upper_half": k_top,
+                "linear_fit": {"fixed_ms": a, "ms_per_unit": b, "r2": r2},
+                "steepest_step": {"slope": step, "from": step_from, "to": step_to}}
+            line, = ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f} (upper half {k_top:.2f}); "
+                                                 f"{a:.2f} ms + linear, R² {r2:.3f}")
+            # The fitted straight line, dashed: on log-log axes a + b*x bends from flat to slope 1.
+            fine = [xs[0] * (xs[-1] / xs[0]) ** (i / 50) for i in range(51)]
+            fitted = [(x, a + b * x) for x in fine if a + b * x > 0]
+            ax.loglog([p[0] for p in fitted], [p[1] for p in fitted], "--", color=line.get_color(), alpha=0.5, linewidth=1)
         ax.set_xlabel(label)
         ax.set_ylabel("wall ms per frame (median)")
         ax.grid(True, which="both", alpha=0.3)
@@ -70,7 +101,11 @@ def main():
         json.dump(slopes, f, indent=2)
     for group, per in slopes.items():
         for shading, s in per.items():
-            print(f"slope {group:9s} {shading:12s} {s['slope']:.3f} (upper half {s['slope_upper_half']:.3f})")
+            st = s["steepest_step"]
+            print(f"slope {group:9s} {shading:12s} {s['slope']:.3f} (upper half {s['slope_upper_half']:.3f}); "
+                  f"ms = {s['linear_fit']['fixed_ms']:.3f} + {s['linear_fit']['ms_per_unit']:.3e} x, "
+                  f"R^2 {s['linear_fit']['r2']:.4f}; "
+                  f"steepest step {st['slope']:.3f} ({st['from']:g} -> {st['to']:g})")
     return 0
 
 
