@@ -13,12 +13,16 @@ cp "$shaders"/* "$dir"/
 vpid=$!
 cleanup() { kill "$vpid" 2>/dev/null; rm -rf "$dir"; }
 trap cleanup EXIT
-# wait_for TEXT: until the viewer's stderr holds TEXT N times (N = $2, default 1), 20 s at most.
+# wait_for TEXT: until the viewer's stderr holds TEXT N times (N = $2, default 1), 45 s at most. The
+# viewer polls every 0.25 s, between frames. Once, with an ASan build and three other view tests on
+# the same 2 cores, the first error did not come within an earlier limit of 20 s; six busy loops beside
+# it do not slow it past 6 s, so the cause is not known, and the wider limit only tells a slow machine
+# from a hang.
 wait_for() {
   i=0
   while [ "$(grep -c -F -- "$1" "$err")" -lt "${2:-1}" ]; do
     kill -0 "$vpid" 2>/dev/null || { echo "viewer exited early"; cat "$err"; exit 1; }
-    [ $i -lt 400 ] || { echo "timed out waiting for: $1"; cat "$err"; exit 1; }
+    [ $i -lt 900 ] || { echo "timed out waiting for: $1"; cat "$err"; exit 1; }
     sleep 0.05; i=$((i + 1))
   done
 }

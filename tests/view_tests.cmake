@@ -43,7 +43,7 @@ set_tests_properties(view.no_display PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV
 add_test(NAME view.hot_reload_survives_broken_shader
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_reload.sh
                  $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${CMAKE_SOURCE_DIR}/shaders ${VIEW_OUT})
-set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 150)
 
 # Resizing: the window is resized twice while the viewer runs; its last picture is render's at the new size.
 find_package(X11 REQUIRED)
