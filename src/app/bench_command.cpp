@@ -161,17 +161,22 @@ int run_bench_command(const BenchArgs& a) {
         j["glmark2"].push_back({{"shading", g.shading}, {"fps", g.fps}, {"frame_ms", g.frame_ms}, {"line", g.line}, {"error", g.error}});
     j["ratios"] = nlohmann::json::array();
     if (!glmark2.empty()) {
-        summary += "\nshadelab / glmark2 on the bunny at 800x600 (wall median vs glmark2's mean FrameTime):\n";
+        // glmark2's FrameTime is a mean (its run's time over its frames), so the like-for-like ratio is
+        // shadelab's mean; the median's, which outliers move less, is beside it.
+        summary += "\nshadelab / glmark2 on the bunny at 800x600 (glmark2's FrameTime is a mean over its run):\n";
         for (Shading s : plan.shadings) {
             const BenchResult* r = find(results, "bunny", "bunny", s);
             if (!r) continue;
             for (const Glmark2Result& g : glmark2) {
                 if (g.shading != glmark2_name(s) || g.frame_ms <= 0) continue;
                 const double ratio = r->wall_ms.median / g.frame_ms;
+                const double ratio_mean = r->wall_ms.mean / g.frame_ms;
                 j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", g.shading}, {"shadelab_ms", r->wall_ms.median},
-                                       {"glmark2_ms", g.frame_ms}, {"ratio", ratio}});
-                std::snprintf(line, sizeof line, "  %-12s %8.3f ms   glmark2 %-16s %8.3f ms   ratio %.3f\n", to_string(s),
-                              r->wall_ms.median, g.shading.c_str(), g.frame_ms, ratio);
+                                       {"shadelab_mean_ms", r->wall_ms.mean}, {"glmark2_ms", g.frame_ms}, {"ratio", ratio},
+                                       {"ratio_mean", ratio_mean}});
+                std::snprintf(line, sizeof line,
+                              "  %-12s median %8.3f ms  mean %8.3f ms   glmark2 %-16s %8.3f ms   ratio: median %.3f, mean %.3f\n",
+                              to_string(s), r->wall_ms.median, r->wall_ms.mean, g.shading.c_str(), g.frame_ms, ratio, ratio_mean);
                 summary += line;
             }
         }

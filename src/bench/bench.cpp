@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 
 #include "render/renderer.h"
 #include "scene/scene_json.h"
@@ -41,7 +42,8 @@ Scene fullscreen_scene() {
 
 Spread spread(const std::vector<double>& v) {
     if (v.empty()) return {};
-    return {median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+    return {median(v), mean, *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
 }
 
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
@@ -142,7 +144,7 @@ PipelineCacheProbe probe_pipeline_cache(Context& ctx) {
 }
 
 nlohmann::json to_json(const BenchResult& r) {
-    auto s = [](const Spread& x) { return nlohmann::json{{"median", x.median}, {"min", x.min}, {"max", x.max}}; };
+    auto s = [](const Spread& x) { return nlohmann::json{{"median", x.median}, {"mean", x.mean}, {"min", x.min}, {"max", x.max}}; };
     return {{"group", r.group},
             {"scene", r.name},
             {"shading", to_string(r.shading)},

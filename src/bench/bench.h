@@ -22,8 +22,9 @@ struct BenchScene {
     std::vector<Shading> shadings;
 };
 
+// A series of frame times. The mean is there to set beside glmark2's FrameTime, which is one too.
 struct Spread {
-    double median = 0, min = 0, max = 0;
+    double median = 0, mean = 0, min = 0, max = 0;
 };
 
 struct BenchResult {
