@@ -14,6 +14,7 @@
 #include "bench/bench.h"
 #include "bench/glmark2.h"
 #include "gpu/pipelines.h"
+#include "render/renderer.h"  // median
 #include "util/error.h"
 #include "util/split.h"
 
@@ -35,7 +36,9 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     cmd->add_option("--max-triangles", a.max_triangles, "Largest sphere of the triangle sweep (1e3 .. 1e6)")->check(CLI::Range(1e3, 1e6))->capture_default_str();
     cmd->add_option("--max-size", a.max_size, "Largest side of the pixel sweep (256 .. 2048, doubling)")->check(CLI::Range(256, 2048))->capture_default_str();
     cmd->add_flag("--glmark2", a.glmark2, "Also run glmark2's shading scene on the same bunny and size, under a private Xvfb");
-    cmd->add_option("--glmark2-duration", a.glmark2_duration, "Seconds per glmark2 shading")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+    cmd->add_option("--glmark2-duration", a.glmark2_duration, "Seconds per glmark2 run")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+    cmd->add_option("--glmark2-rounds", a.glmark2_rounds, "Rounds of each bunny variant alternating with its glmark2 shading; the ratio is their median")
+        ->check(CLI::Range(1, 20))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder (bench.json, table.txt, charts)")->capture_default_str();
     cmd->add_flag("--no-charts", a.no_charts, "Skip the charts");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
@@ -66,6 +69,14 @@ nlohmann::json machine(const Context& ctx) {
             {"kernel", std::string(u.sysname) + " " + u.release + " " + u.machine},
             {"date", when}};
 }
+
+// One round of a bunny variant and its glmark2 shading, run one right after the other.
+struct Paired {
+    Shading shading;
+    int round = 0;
+    Spread shadelab;
+    Glmark2Result glmark2;
+};
 
 const BenchResult* find(const std::vector<BenchResult>& rs, const std::string& group, const std::string& name, Shading s) {
     for (const BenchResult& r : rs)
@@ -116,7 +127,7 @@ int run_bench_command(const BenchArgs& a) {
     Context ctx = create_context({a.device, validation, {}, {}});
     const VkFormat color_format = a.target == "float" ? kColorFormat : kColorFormat8;
     std::vector<BenchResult> results;
-    std::vector<Glmark2Result> glmark2;
+    std::vector<Paired> paired;
     nlohmann::json info;
     PipelineCacheProbe cache;
     try {
@@ -124,16 +135,22 @@ int run_bench_command(const BenchArgs& a) {
         cache = probe_pipeline_cache(ctx);
         for (const BenchScene& scene : scenes) {
             PreparedScene prepared = scene.make();
-            for (Shading s : scene.shadings) {
-                results.push_back(run_bench(ctx, scene, prepared, s, a.warmup, a.frames, color_format));
-                const BenchResult& r = results.back();
-                std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
-            }
-            // Side by side: glmark2 runs right after shadelab's bunny, in the same process's run.
-            if (scene.group == "bunny" && a.glmark2) {
-                std::vector<std::string> names;
-                for (Shading s : {Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) names.push_back(glmark2_name(s));
-                glmark2 = run_glmark2(names, "bunny", scene.width, scene.height, a.glmark2_duration);
+            // Side by side with glmark2: the machine's speed drifts by more than the difference being
+            // measured, so each bunny variant alternates with its glmark2 shading, round after round,
+            // and the ratio quoted is the median of the rounds'. The table keeps the first round.
+            const bool beside = scene.group == "bunny" && a.glmark2;
+            for (int round = 1; round <= (beside ? a.glmark2_rounds : 1); ++round) {
+                for (Shading s : scene.shadings) {
+                    BenchResult r = run_bench(ctx, scene, prepared, s, a.warmup, a.frames, color_format);
+                    std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
+                    if (beside) {
+                        Glmark2Result g = run_glmark2({glmark2_name(s)}, "bunny", scene.width, scene.height, a.glmark2_duration).front();
+                        std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms (glmark2 %s, round %d)\n", "", "", "", g.frame_ms,
+                                     g.shading.c_str(), round);
+                        paired.push_back({s, round, r.wall_ms, std::move(g)});
+                    }
+                    if (round == 1) results.push_back(std::move(r));
+                }
             }
         }
     } catch (...) {
@@ -155,31 +172,38 @@ int run_bench_command(const BenchArgs& a) {
 
     std::string summary;
     char line[256];
-    // Ratios against glmark2 on the bunny.
+    // Ratios against glmark2 on the bunny. glmark2's FrameTime is a mean (its run's time over its
+    // frames), so the like-for-like ratio is shadelab's mean; the median's, which outliers move less,
+    // is beside it.
     j["glmark2"] = nlohmann::json::array();
-    for (const Glmark2Result& g : glmark2)
-        j["glmark2"].push_back({{"shading", g.shading}, {"fps", g.fps}, {"frame_ms", g.frame_ms}, {"line", g.line}, {"error", g.error}});
+    for (const Paired& p : paired)
+        j["glmark2"].push_back({{"shading", p.glmark2.shading}, {"beside", to_string(p.shading)}, {"round", p.round},
+                                {"fps", p.glmark2.fps}, {"frame_ms", p.glmark2.frame_ms}, {"line", p.glmark2.line},
+                                {"error", p.glmark2.error}});
     j["ratios"] = nlohmann::json::array();
-    if (!glmark2.empty()) {
-        // glmark2's FrameTime is a mean (its run's time over its frames), so the like-for-like ratio is
-        // shadelab's mean; the median's, which outliers move less, is beside it.
-        summary += "\nshadelab / glmark2 on the bunny at 800x600 (glmark2's FrameTime is a mean over its run):\n";
-        for (Shading s : plan.shadings) {
-            const BenchResult* r = find(results, "bunny", "bunny", s);
-            if (!r) continue;
-            for (const Glmark2Result& g : glmark2) {
-                if (g.shading != glmark2_name(s) || g.frame_ms <= 0) continue;
-                const double ratio = r->wall_ms.median / g.frame_ms;
-                const double ratio_mean = r->wall_ms.mean / g.frame_ms;
-                j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", g.shading}, {"shadelab_ms", r->wall_ms.median},
-                                       {"shadelab_mean_ms", r->wall_ms.mean}, {"glmark2_ms", g.frame_ms}, {"ratio", ratio},
-                                       {"ratio_mean", ratio_mean}});
-                std::snprintf(line, sizeof line,
-                              "  %-12s median %8.3f ms  mean %8.3f ms   glmark2 %-16s %8.3f ms   ratio: median %.3f, mean %.3f\n",
-                              to_string(s), r->wall_ms.median, r->wall_ms.mean, g.shading.c_str(), g.frame_ms, ratio, ratio_mean);
-                summary += line;
-            }
+    if (!paired.empty())
+        summary += "\nshadelab / glmark2 on the bunny at 800x600, rounds alternating (glmark2's FrameTime is a mean over its run):\n";
+    for (Shading s : plan.shadings) {
+        nlohmann::json rounds = nlohmann::json::array();
+        std::vector<double> by_median, by_mean;
+        for (const Paired& p : paired) {
+            if (p.shading != s || p.glmark2.frame_ms <= 0) continue;
+            by_median.push_back(p.shadelab.median / p.glmark2.frame_ms);
+            by_mean.push_back(p.shadelab.mean / p.glmark2.frame_ms);
+            rounds.push_back({{"round", p.round}, {"shadelab_ms", p.shadelab.median}, {"shadelab_mean_ms", p.shadelab.mean},
+                              {"glmark2_ms", p.glmark2.frame_ms}, {"ratio", by_median.back()}, {"ratio_mean", by_mean.back()}});
+            std::snprintf(line, sizeof line,
+                          "  %-12s round %d: median %8.3f ms, mean %8.3f ms   glmark2 %-16s %8.3f ms   ratio: median %.3f, mean %.3f\n",
+                          to_string(s), p.round, p.shadelab.median, p.shadelab.mean, p.glmark2.shading.c_str(), p.glmark2.frame_ms,
+                          by_median.back(), by_mean.back());
+            summary += line;
         }
+        if (by_median.empty()) continue;
+        j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", glmark2_name(s)}, {"rounds", rounds},
+                               {"ratio", median(by_median)}, {"ratio_mean", median(by_mean)}});
+        std::snprintf(line, sizeof line, "  %-12s median of %zu rounds: ratio by median %.3f, by mean %.3f\n", to_string(s),
+                      by_median.size(), median(by_median), median(by_mean));
+        summary += line;
     }
     // Distance from the floor: the same size with nothing drawn, and one full-screen quad.
     j["floor"] = nlohmann::json::array();

@@ -17,7 +17,8 @@ struct BenchArgs {
     double max_triangles = 1e6;
     int max_size = 2048;
     bool glmark2 = false;
-    double glmark2_duration = 10;
+    double glmark2_duration = 5;  // seconds per glmark2 run
+    int glmark2_rounds = 3;       // each bunny variant and its glmark2 counterpart, alternating
     std::string out = "bench-results";
     bool no_charts = false;
     std::string device;
