@@ -83,22 +83,15 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int l
     row.shading = variant.name;
     row.tessellation = level;
     row.reference = reference.kind;
-    for (const PreparedObject& o : prepared.objects) {
-        const uint64_t tris = o.mesh.triangle_count();
-        row.triangles += tris;
-        // As scene_gpu.cpp uploads them: flat_mesh's 9 floats a vertex, the others 6.
-        if (variant.shading == Shading::Flat) {
-            const FlatMesh f = flat_mesh(o.mesh);
-            row.vertex_bytes += f.vertices.size() * sizeof(float);
-            row.index_bytes += f.indices.size() * sizeof(uint32_t);
-        } else {
-            row.vertex_bytes += o.mesh.positions.size() * 6 * sizeof(float);
-            row.index_bytes += o.mesh.indices.size() * sizeof(uint32_t);
-        }
-    }
+    for (const PreparedObject& o : prepared.objects) row.triangles += o.mesh.triangle_count();
 
     // Speed: without the ID attachment, which would add to the variant's own cost.
     Renderer r = create_renderer(ctx, prepared, options_for(variant, s, false, SHADELAB_TERM_ALL));
+    // What the variant's meshes take on the GPU, as uploaded (flat_mesh's 9 floats a vertex, the others 6).
+    for (const GpuMesh& m : r.gpu.meshes) {
+        row.vertex_bytes += m.vertices.size;
+        row.index_bytes += m.indices.size;
+    }
     FrameTimes times;
     try {
         times = render_frames(r, s.frames + 1);
