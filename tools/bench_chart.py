@@ -83,9 +83,11 @@ def main():
                 "steepest_step": {"slope": step, "from": step_from, "to": step_to}}
             line, = ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f} (upper half {k_top:.2f}); "
                                                  f"{a:.2f} ms + linear, R² {r2:.3f}")
-            # The fitted straight line, dashed: on log-log axes a + b*x bends from flat to slope 1.
+            # The fitted straight line, dashed: on log-log axes a + b*x bends from flat to slope 1. Drawn
+            # only down to half the smallest measured time: with a negative a (a sweep that grows faster
+            # than linearly) it would fall towards zero and stretch the axis far below the data.
             fine = [xs[0] * (xs[-1] / xs[0]) ** (i / 50) for i in range(51)]
-            fitted = [(x, a + b * x) for x in fine if a + b * x > 0]
+            fitted = [(x, a + b * x) for x in fine if a + b * x >= 0.5 * min(ys)]
             ax.loglog([p[0] for p in fitted], [p[1] for p in fitted], "--", color=line.get_color(), alpha=0.5, linewidth=1)
         ax.set_xlabel(label)
         ax.set_ylabel("wall ms per frame (median)")
