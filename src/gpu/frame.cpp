@@ -159,15 +159,7 @@ void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buff
     vkCmdCopyImageToBuffer(cmd, target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, color.buffer, 1, &region);
     if (ids && target.ids.image)
         vkCmdCopyImageToBuffer(cmd, target.ids.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ids->buffer, 1, &region);
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    transfer_to_host_barrier(cmd);
 }
 
 } // namespace shadelab

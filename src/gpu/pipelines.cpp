@@ -22,6 +22,22 @@ VkShaderModule create_module(const Context& ctx, const std::string& name, std::s
 
 } // namespace
 
+ShaderStages create_stages(const Context& ctx, const std::string& vert, const std::string& frag, const ShaderCode& code,
+                           const VkSpecializationInfo* spec) {
+    ShaderStages out{};
+    VkShaderModule v = create_module(ctx, vert, code.vert);
+    VkShaderModule f = VK_NULL_HANDLE;
+    try {
+        f = create_module(ctx, frag, code.frag);
+    } catch (...) {
+        vkDestroyShaderModule(ctx.device, v, nullptr);
+        throw;
+    }
+    out[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, v, "main", spec};
+    out[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, f, "main", spec};
+    return out;
+}
+
 // The shader file pair of a variant: Blinn-Phong is Phong with a specialisation constant.
 const char* variant_shader_base(Shading s) {
     switch (s) {
@@ -64,16 +80,6 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
                            VkPipelineCache cache) {
     if (key.write_ids && !ctx.has_primitive_id)
         throw EnvironmentError("this Vulkan device has no geometryShader feature, needed for primitive IDs");
-    const std::string base = variant_shader_base(key.shading);
-    VkShaderModule vert = create_module(ctx, base + ".vert", code.vert);
-    VkShaderModule frag = VK_NULL_HANDLE;
-    try {
-        frag = create_module(ctx, base + ".frag" + (key.write_ids ? ":WRITE_ID" : ""), code.frag);
-    } catch (...) {
-        vkDestroyShaderModule(ctx.device, vert, nullptr);
-        throw;
-    }
-
     struct Spec { int32_t light_count; int32_t terms; VkBool32 blinn; } spec{
         key.light_count, int32_t(key.terms), key.shading == Shading::BlinnPhong ? VK_TRUE : VK_FALSE};
     std::array<VkSpecializationMapEntry, 3> entries{{
@@ -81,11 +87,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
         {SHADELAB_SPEC_TERMS, offsetof(Spec, terms), sizeof(int32_t)},
         {SHADELAB_SPEC_BLINN, offsetof(Spec, blinn), sizeof(VkBool32)},
     }};
-    VkSpecializationInfo spec_info{uint32_t(entries.size()), entries.data(), sizeof(spec), &spec};
-
-    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main", &spec_info};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag, "main", &spec_info};
+    const VkSpecializationInfo spec_info{uint32_t(entries.size()), entries.data(), sizeof(spec), &spec};
 
     // Flat meshes carry the face normal and the triangle's centroid (flat_mesh in scene_gpu.h).
     const bool flat = key.shading == Shading::Flat;
@@ -101,45 +103,64 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     vertex_input.vertexAttributeDescriptionCount = flat ? 3 : 2;
     vertex_input.pVertexAttributeDescriptions = attributes.data();
 
+    const std::array<VkFormat, 2> color_formats{key.color_format, kIdFormat};
+    const std::string base = variant_shader_base(key.shading);
+    PipelineState state;
+    state.stages = create_stages(ctx, base + ".vert", base + ".frag" + (key.write_ids ? ":WRITE_ID" : ""), code, &spec_info);
+    state.vertex_input = &vertex_input;
+    state.color_formats = std::span(color_formats.data(), key.write_ids ? 2 : 1);
+    return build_pipeline(ctx, layout, state, cache);
+}
+
+VkPipeline build_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineState& state, VkPipelineCache cache) {
+    // The modules are not needed once the pipeline exists, nor after a failure.
+    struct Release {
+        const Context& ctx;
+        const ShaderStages& stages;
+        ~Release() {
+            for (const VkPipelineShaderStageCreateInfo& s : stages) vkDestroyShaderModule(ctx.device, s.module, nullptr);
+        }
+    } release{ctx, state.stages};
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.polygonMode = state.polygon_mode;
     raster.cullMode = VK_CULL_MODE_BACK_BIT;
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.depthBiasEnable = state.depth_bias_constant != 0.0f || state.depth_bias_slope != 0.0f;
+    raster.depthBiasConstantFactor = state.depth_bias_constant;
+    raster.depthBiasSlopeFactor = state.depth_bias_slope;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    depth.depthWriteEnable = state.depth_write ? VK_TRUE : VK_FALSE;
+    depth.depthCompareOp = state.depth_compare;
     std::array<VkPipelineColorBlendAttachmentState, 2> blend{};
+    if (state.color_formats.size() > blend.size()) throw EnvironmentError("internal: at most 2 colour attachments");
     // Identical states (no independentBlend needed); the ID format's missing B and A are ignored.
     for (auto& b : blend) b.colorWriteMask = 0xF;
-    const uint32_t attachment_count = key.write_ids ? 2 : 1;
     VkPipelineColorBlendStateCreateInfo blend_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend_state.attachmentCount = attachment_count;
+    blend_state.attachmentCount = uint32_t(state.color_formats.size());
     blend_state.pAttachments = blend.data();
     std::array<VkDynamicState, 3> dynamic{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_FRONT_FACE};
     VkPipelineDynamicStateCreateInfo dynamic_state{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamic_state.dynamicStateCount = uint32_t(dynamic.size());
     dynamic_state.pDynamicStates = dynamic.data();
-
-    std::array<VkFormat, 2> color_formats{key.color_format, kIdFormat};
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = attachment_count;
-    rendering.pColorAttachmentFormats = color_formats.data();
+    rendering.colorAttachmentCount = uint32_t(state.color_formats.size());
+    rendering.pColorAttachmentFormats = state.color_formats.data();
     rendering.depthAttachmentFormat = kDepthFormat;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     info.pNext = &rendering;
-    info.stageCount = uint32_t(stages.size());
-    info.pStages = stages.data();
-    info.pVertexInputState = &vertex_input;
+    info.stageCount = uint32_t(state.stages.size());
+    info.pStages = state.stages.data();
+    info.pVertexInputState = state.vertex_input;
     info.pInputAssemblyState = &assembly;
     info.pViewportState = &viewport;
     info.pRasterizationState = &raster;
@@ -149,10 +170,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     info.pDynamicState = &dynamic_state;
     info.layout = layout.layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkResult r = vkCreateGraphicsPipelines(ctx.device, cache, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(ctx.device, vert, nullptr);
-    vkDestroyShaderModule(ctx.device, frag, nullptr);
-    VK_CHECK(r);
+    VK_CHECK(vkCreateGraphicsPipelines(ctx.device, cache, 1, &info, nullptr, &pipeline));
     return pipeline;
 }
 

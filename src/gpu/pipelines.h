@@ -1,7 +1,9 @@
 // Graphics pipelines, one per (variant, light count, terms, ID output), specialised to the scene.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include <vulkan/vulkan.h>
 
@@ -53,5 +55,28 @@ struct ShaderCode {
 // Throws EnvironmentError on failure.
 VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineKey& key,
                            const ShaderCode& code = {}, VkPipelineCache cache = VK_NULL_HANDLE);
+
+// A vertex and a fragment stage: the embedded SPIR-V files `vert` and `frag` (names as in shaders.h),
+// or `code`'s modules where given, both specialised by `spec`. build_pipeline destroys the modules.
+using ShaderStages = std::array<VkPipelineShaderStageCreateInfo, 2>;
+ShaderStages create_stages(const Context& ctx, const std::string& vert, const std::string& frag, const ShaderCode& code = {},
+                           const VkSpecializationInfo* spec = nullptr);
+
+// What the pipelines here differ in. All of them draw triangle lists with back faces culled, one
+// viewport, viewport, scissor and front face dynamic, a depth test against kDepthFormat, and no blending.
+struct PipelineState {
+    ShaderStages stages{};
+    const VkPipelineVertexInputStateCreateInfo* vertex_input = nullptr;
+    std::span<const VkFormat> color_formats;  // one or two attachments
+    VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
+    float depth_bias_constant = 0.0f;  // the bias is off while both factors are 0
+    float depth_bias_slope = 0.0f;
+    bool depth_write = true;
+    VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
+};
+
+// Throws EnvironmentError on failure. The stages' modules are destroyed either way.
+VkPipeline build_pipeline(const Context& ctx, const PipelineLayout& layout, const PipelineState& state,
+                          VkPipelineCache cache = VK_NULL_HANDLE);
 
 } // namespace shadelab
