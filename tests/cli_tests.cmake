@@ -39,3 +39,7 @@ cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
 set_tests_properties(cli.bench_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+# tools/cold_start.py: one run of each, the three medians printed; never a speed.
+add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
+set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli
+                     PASS_REGULAR_EXPRESSION "render, spawn to exit +median.*render, spawn to PNG written +median.*vulkaninfo --summary +median")

@@ -4,7 +4,7 @@
 set -eu
 packages="
   cmake ninja-build g++ pkg-config
-  mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
+  mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev zlib1g-dev
   xvfb libx11-dev
