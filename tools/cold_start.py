@@ -5,7 +5,7 @@ inotify). The second is shorter by what runs after the PNG: Vulkan's teardown an
 Each round runs shadelab, then `vulkaninfo --summary` (Vulkan's own start, the floor of any Vulkan
 program here), so that both see the same moment of a noisy machine.
 
-Usage: cold_start.py [--runs N] [--warmup N] SHADELAB [render options...]"""
+Usage: cold_start.py [--runs N] [--warmup N] SHADELAB [render options but --output...]"""
 import argparse
 import ctypes
 import os
@@ -33,7 +33,8 @@ def run_render(command, folder, png):
         sys.exit("cold_start.py: inotify: " + os.strerror(ctypes.get_errno()))
     try:
         start = now_ms()
-        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        errors = tempfile.TemporaryFile()  # a file, not a pipe: a chatty child never blocks on it
+        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=errors)
         exited = os.pidfd_open(child.pid)  # readable once the child ends: no polling beside it
         written = None
         try:
@@ -56,7 +57,9 @@ def run_render(command, folder, png):
         child.wait()
         total = now_ms() - start
         if child.returncode != 0:
-            sys.exit("cold_start.py: %s exited %d: %s" % (command[0], child.returncode, child.stderr.read().decode().strip()))
+            errors.seek(0)
+            sys.exit("cold_start.py: %s exited %d: %s" % (command[0], child.returncode, errors.read().decode().strip()))
+        errors.close()
         return total, written
     finally:
         os.close(fd)
