@@ -5,6 +5,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -133,18 +134,20 @@ int run_bench_command(const BenchArgs& a) {
     try {
         info = machine(ctx);
         cache = probe_pipeline_cache(ctx);
+        std::optional<Glmark2Display> display;  // started at the first bunny, for every glmark2 run
         for (const BenchScene& scene : scenes) {
             PreparedScene prepared = scene.make();
             // Side by side with glmark2: the machine's speed drifts by more than the difference being
             // measured, so each bunny variant alternates with its glmark2 shading, round after round,
             // and the ratio quoted is the median of the rounds'. The table keeps the first round.
             const bool beside = scene.group == "bunny" && a.glmark2;
+            if (beside && !display) display.emplace();
             for (int round = 1; round <= (beside ? a.glmark2_rounds : 1); ++round) {
                 for (Shading s : scene.shadings) {
                     BenchResult r = run_bench(ctx, scene, prepared, s, a.warmup, a.frames, color_format);
                     std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
                     if (beside) {
-                        Glmark2Result g = run_glmark2({glmark2_name(s)}, "bunny", scene.width, scene.height, a.glmark2_duration).front();
+                        Glmark2Result g = run_glmark2(*display, glmark2_name(s), "bunny", scene.width, scene.height, a.glmark2_duration);
                         std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms (glmark2 %s, round %d)\n", "", "", "", g.frame_ms,
                                      g.shading.c_str(), round);
                         paired.push_back({s, round, r.wall_ms, std::move(g)});

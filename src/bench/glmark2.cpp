@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <regex>
 #include <thread>
+#include <vector>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -33,18 +34,23 @@ std::string run_capture(const std::string& command) {
     return out;
 }
 
+void stop_xvfb(pid_t pid) {
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+}
+
 } // namespace
 
-std::vector<Glmark2Result> run_glmark2(const std::vector<std::string>& shadings, const std::string& model,
-                                       uint32_t width, uint32_t height, double duration_s) {
+Glmark2Display::Glmark2Display() {
     if (!on_path("Xvfb")) throw EnvironmentError("glmark2 side-by-side: Xvfb not found (apt-get install xvfb)");
     if (!on_path("glmark2")) throw EnvironmentError("glmark2 side-by-side: glmark2 not found (apt-get install glmark2-x11 glmark2-data)");
     int display = 90;
     while (display < 200 && (std::filesystem::exists("/tmp/.X" + std::to_string(display) + "-lock") ||
                              std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(display))))
         ++display;
-    const std::string name = ":" + std::to_string(display);
-    std::vector<std::string> args{"Xvfb", name, "-screen", "0", "1024x768x24", "-nolisten", "tcp"};
+    name_ = ":" + std::to_string(display);
+    std::vector<std::string> args{"Xvfb", name_, "-screen", "0", "1024x768x24", "-nolisten", "tcp"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -56,41 +62,39 @@ std::vector<Glmark2Result> run_glmark2(const std::vector<std::string>& shadings,
     const int rc = posix_spawnp(&xvfb, "Xvfb", &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw EnvironmentError("glmark2 side-by-side: cannot start Xvfb");
-    auto stop = [&] {
-        kill(xvfb, SIGTERM);
-        int status = 0;
-        waitpid(xvfb, &status, 0);
-    };
     const std::string socket = "/tmp/.X11-unix/X" + std::to_string(display);
     for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!std::filesystem::exists(socket)) {
-        stop();
-        throw EnvironmentError("glmark2 side-by-side: Xvfb " + name + " did not start");
+        stop_xvfb(xvfb);
+        throw EnvironmentError("glmark2 side-by-side: Xvfb " + name_ + " did not start");
     }
+    pid_ = int(xvfb);
+}
 
-    std::vector<Glmark2Result> out;
+Glmark2Display::~Glmark2Display() {
+    stop_xvfb(pid_t(pid_));
+}
+
+Glmark2Result run_glmark2(const Glmark2Display& display, const std::string& shading, const std::string& model,
+                          uint32_t width, uint32_t height, double duration_s) {
     static const std::regex result_line(R"((\[shading\][^\n]*FPS:\s*([0-9.]+)\s*FrameTime:\s*([0-9.]+)\s*ms))");
-    for (const std::string& s : shadings) {
-        Glmark2Result r;
-        r.shading = s;
-        char duration[32];
-        std::snprintf(duration, sizeof duration, "%.1f", duration_s);
-        const std::string cmd = "DISPLAY=" + name + " glmark2 --off-screen -s " + std::to_string(width) + "x" +
-                                std::to_string(height) + " -b shading:shading=" + s + ":model=" + model +
-                                ":duration=" + duration + " 2>&1";
-        const std::string text = run_capture(cmd);
-        std::smatch m;
-        if (std::regex_search(text, m, result_line)) {
-            r.line = m[1];
-            r.fps = std::stod(m[2]);
-            r.frame_ms = std::stod(m[3]);
-        } else {
-            r.error = "no result line in glmark2's output";
-        }
-        out.push_back(r);
+    Glmark2Result r;
+    r.shading = shading;
+    char duration[32];
+    std::snprintf(duration, sizeof duration, "%.1f", duration_s);
+    const std::string cmd = "DISPLAY=" + display.name() + " glmark2 --off-screen -s " + std::to_string(width) + "x" +
+                            std::to_string(height) + " -b shading:shading=" + shading + ":model=" + model +
+                            ":duration=" + duration + " 2>&1";
+    const std::string text = run_capture(cmd);
+    std::smatch m;
+    if (std::regex_search(text, m, result_line)) {
+        r.line = m[1];
+        r.fps = std::stod(m[2]);
+        r.frame_ms = std::stod(m[3]);
+    } else {
+        r.error = "no result line in glmark2's output";
     }
-    stop();
-    return out;
+    return r;
 }
 
 } // namespace shadelab

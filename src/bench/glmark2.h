@@ -1,8 +1,8 @@
 // glmark2's `shading` scene, run beside shadelab's bench: a private Xvfb, glmark2 --off-screen on
 // Mesa's llvmpipe (GL), and its reported frame time per shading.
 #pragma once
+#include <cstdint>
 #include <string>
-#include <vector>
 
 namespace shadelab {
 
@@ -14,10 +14,25 @@ struct Glmark2Result {
     std::string error;     // empty when the run gave a figure
 };
 
-// Starts Xvfb on the first free display from :90, runs each shading for duration_s seconds with the
-// model at `model` (glmark2's name, e.g. bunny), and stops Xvfb by its process id. Throws
-// EnvironmentError when Xvfb or glmark2 is missing or Xvfb does not start.
-std::vector<Glmark2Result> run_glmark2(const std::vector<std::string>& shadings, const std::string& model,
-                                       uint32_t width, uint32_t height, double duration_s);
+// A private X server for glmark2 to draw on, the first free display from :90: started by the
+// constructor, which throws EnvironmentError when Xvfb or glmark2 is missing or Xvfb does not start,
+// and stopped by its process id in the destructor. One serves every glmark2 run of a bench.
+class Glmark2Display {
+public:
+    Glmark2Display();
+    ~Glmark2Display();
+    Glmark2Display(const Glmark2Display&) = delete;
+    Glmark2Display& operator=(const Glmark2Display&) = delete;
+    const std::string& name() const { return name_; }  // e.g. ":90"
+
+private:
+    std::string name_;
+    int pid_ = 0;
+};
+
+// Runs glmark2's `shading` scene once on `display`, for duration_s seconds, with the model at `model`
+// (glmark2's name, e.g. bunny); a run without a result line comes back with `error` set.
+Glmark2Result run_glmark2(const Glmark2Display& display, const std::string& shading, const std::string& model,
+                          uint32_t width, uint32_t height, double duration_s);
 
 } // namespace shadelab
