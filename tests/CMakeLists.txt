@@ -37,7 +37,7 @@ target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_mai
 gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
-add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp oracle_check.cpp
+add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_bench_gpu.cpp oracle_check.cpp
   gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu)

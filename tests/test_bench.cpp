@@ -1,7 +1,8 @@
-// The summary of a series of frame times that `shadelab bench` reports.
+// The summary of a series of frame times that `shadelab bench` reports, and what it reads from glmark2.
 #include <gtest/gtest.h>
 
 #include "bench/bench.h"
+#include "bench/glmark2.h"
 
 namespace shadelab {
 namespace {
@@ -19,6 +20,36 @@ TEST(Bench, SpreadOfNothingIsZero) {
     const Spread s = spread({});
     EXPECT_EQ(s.median, 0.0);
     EXPECT_EQ(s.mean, 0.0);
+}
+
+// Lines as glmark2 2023.01 prints them on this machine, with and without --results fps:cpu.
+TEST(Glmark2Output, ReadsFrameTimeAndCpuPerFrame) {
+    const std::string text =
+        "=======================================================\n"
+        "[shading] duration=2:model=bunny:shading=gouraud: FPS: 93 FrameTime: 10.836 ms (User: 14.480 ms, System: 0.370 ms) CpuBusy: 69%\n"
+        "=======================================================\n"
+        "                                  glmark2 Score: 92 \n";
+    const Glmark2Result r = parse_glmark2_output(text, "gouraud");
+    EXPECT_TRUE(r.error.empty());
+    EXPECT_EQ(r.shading, "gouraud");
+    EXPECT_DOUBLE_EQ(r.fps, 93.0);
+    EXPECT_DOUBLE_EQ(r.frame_ms, 10.836);
+    EXPECT_NEAR(r.cpu_ms, 14.850, 1e-9);  // user + system
+    EXPECT_NE(r.line.find("CpuBusy: 69%"), std::string::npos);
+}
+
+TEST(Glmark2Output, WithoutCpuFiguresTheFrameTimeStillCounts) {
+    const Glmark2Result r =
+        parse_glmark2_output("[shading] duration=5:model=bunny:shading=phong: FPS: 91 FrameTime: 11.103 ms\n", "phong");
+    EXPECT_TRUE(r.error.empty());
+    EXPECT_DOUBLE_EQ(r.frame_ms, 11.103);
+    EXPECT_EQ(r.cpu_ms, 0.0);
+}
+
+TEST(Glmark2Output, NoResultLineIsAnError) {
+    const Glmark2Result r = parse_glmark2_output("Error: main: Could not initialize canvas\n", "phong");
+    EXPECT_FALSE(r.error.empty());
+    EXPECT_EQ(r.frame_ms, 0.0);
 }
 
 } // namespace

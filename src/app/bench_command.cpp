@@ -76,6 +76,7 @@ struct Paired {
     Shading shading;
     int round = 0;
     Spread shadelab;
+    double shadelab_cpu_ms = 0;  // CPU time per frame, as glmark2's (--results cpu)
     Glmark2Result glmark2;
 };
 
@@ -150,7 +151,7 @@ int run_bench_command(const BenchArgs& a) {
                         Glmark2Result g = run_glmark2(*display, glmark2_name(s), "bunny", scene.width, scene.height, a.glmark2_duration);
                         std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms (glmark2 %s, round %d)\n", "", "", "", g.frame_ms,
                                      g.shading.c_str(), round);
-                        paired.push_back({s, round, r.wall_ms, std::move(g)});
+                        paired.push_back({s, round, r.wall_ms, r.cpu_ms, std::move(g)});
                     }
                     if (round == 1) results.push_back(std::move(r));
                 }
@@ -181,31 +182,37 @@ int run_bench_command(const BenchArgs& a) {
     j["glmark2"] = nlohmann::json::array();
     for (const Paired& p : paired)
         j["glmark2"].push_back({{"shading", p.glmark2.shading}, {"beside", to_string(p.shading)}, {"round", p.round},
-                                {"fps", p.glmark2.fps}, {"frame_ms", p.glmark2.frame_ms}, {"line", p.glmark2.line},
+                                {"fps", p.glmark2.fps}, {"frame_ms", p.glmark2.frame_ms}, {"cpu_ms", p.glmark2.cpu_ms},
+                                {"line", p.glmark2.line},
                                 {"error", p.glmark2.error}});
     j["ratios"] = nlohmann::json::array();
     if (!paired.empty())
-        summary += "\nshadelab / glmark2 on the bunny at 800x600, rounds alternating (glmark2's FrameTime is a mean over its run):\n";
+        summary += "\nshadelab / glmark2 on the bunny at 800x600, rounds alternating (glmark2's FrameTime is a mean over its run;\n"
+                   "CPU per frame: each process's user + system time, all threads, over its frames, shadelab / glmark2):\n";
     for (Shading s : plan.shadings) {
         nlohmann::json rounds = nlohmann::json::array();
-        std::vector<double> by_median, by_mean;
+        std::vector<double> by_median, by_mean, by_cpu;
         for (const Paired& p : paired) {
             if (p.shading != s || p.glmark2.frame_ms <= 0) continue;
             by_median.push_back(p.shadelab.median / p.glmark2.frame_ms);
             by_mean.push_back(p.shadelab.mean / p.glmark2.frame_ms);
+            const double cpu_ratio = p.glmark2.cpu_ms > 0 ? p.shadelab_cpu_ms / p.glmark2.cpu_ms : 0;
+            if (cpu_ratio > 0) by_cpu.push_back(cpu_ratio);
             rounds.push_back({{"round", p.round}, {"shadelab_ms", p.shadelab.median}, {"shadelab_mean_ms", p.shadelab.mean},
-                              {"glmark2_ms", p.glmark2.frame_ms}, {"ratio", by_median.back()}, {"ratio_mean", by_mean.back()}});
+                              {"glmark2_ms", p.glmark2.frame_ms}, {"ratio", by_median.back()}, {"ratio_mean", by_mean.back()},
+                              {"shadelab_cpu_ms", p.shadelab_cpu_ms}, {"glmark2_cpu_ms", p.glmark2.cpu_ms}, {"cpu_ratio", cpu_ratio}});
             std::snprintf(line, sizeof line,
-                          "  %-12s round %d: median %8.3f ms, mean %8.3f ms   glmark2 %-16s %8.3f ms   ratio: median %.3f, mean %.3f\n",
+                          "  %-12s round %d: median %8.3f ms, mean %8.3f ms   glmark2 %-16s %8.3f ms   ratio: median %.3f, mean %.3f"
+                          "   CPU per frame %.2f / %.2f ms\n",
                           to_string(s), p.round, p.shadelab.median, p.shadelab.mean, p.glmark2.shading.c_str(), p.glmark2.frame_ms,
-                          by_median.back(), by_mean.back());
+                          by_median.back(), by_mean.back(), p.shadelab_cpu_ms, p.glmark2.cpu_ms);
             summary += line;
         }
         if (by_median.empty()) continue;
         j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", glmark2_name(s)}, {"rounds", rounds},
-                               {"ratio", median(by_median)}, {"ratio_mean", median(by_mean)}});
-        std::snprintf(line, sizeof line, "  %-12s median of %zu rounds: ratio by median %.3f, by mean %.3f\n", to_string(s),
-                      by_median.size(), median(by_median), median(by_mean));
+                               {"ratio", median(by_median)}, {"ratio_mean", median(by_mean)}, {"cpu_ratio", median(by_cpu)}});
+        std::snprintf(line, sizeof line, "  %-12s median of %zu rounds: ratio by median %.3f, by mean %.3f; CPU per frame %.3f\n",
+                      to_string(s), by_median.size(), median(by_median), median(by_mean), median(by_cpu));
         summary += line;
     }
     // Distance from the floor: the same size with nothing drawn, and one full-screen quad.

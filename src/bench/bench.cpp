@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include <sys/resource.h>
+
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -36,6 +38,14 @@ Scene fullscreen_scene() {
     o.rotate = {90, 0, 0};  // +Y normal to +Z, towards the default camera
     o.scale = {20, 20, 20};
     return s;
+}
+
+// User + system time of the whole process so far, in ms.
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
+    return ms(u.ru_utime) + ms(u.ru_stime);
 }
 
 } // namespace
@@ -102,7 +112,13 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     try {
         if (warmup > 0) r.first_frame_ms = render_frames(renderer, warmup).wall_ms.front();
+        const double cpu0 = process_cpu_ms();
+        const auto t1 = std::chrono::steady_clock::now();
         const FrameTimes t = render_frames(renderer, frames);
+        const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+        const double cpu_ms = process_cpu_ms() - cpu0;
+        r.cpu_ms = cpu_ms / frames;
+        r.cpu_cores = elapsed_ms > 0 ? cpu_ms / elapsed_ms : 0;
         r.wall_ms = spread(t.wall_ms);
         r.gpu_ms = spread(t.gpu_ms);
         r.vertex_invocations = t.vertex_invocations;
@@ -158,6 +174,8 @@ nlohmann::json to_json(const BenchResult& r) {
             {"first_frame_ms", r.first_frame_ms},
             {"wall_ms", s(r.wall_ms)},
             {"gpu_ms", s(r.gpu_ms)},
+            {"cpu_ms", r.cpu_ms},
+            {"cpu_cores", r.cpu_cores},
             {"vertex_invocations", r.vertex_invocations},
             {"fragment_invocations", r.fragment_invocations}};
 }
@@ -165,14 +183,14 @@ nlohmann::json to_json(const BenchResult& r) {
 std::string format_table(const std::vector<BenchResult>& results) {
     std::string out;
     char line[256];
-    std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9s %10s %19s %10s %19s %10s\n", "group", "scene", "shading",
-                  "size", "triangles", "wall ms", "wall min-max", "gpu ms", "gpu min-max", "vert inv");
+    std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9s %10s %19s %10s %19s %8s %6s %10s\n", "group", "scene", "shading",
+                  "size", "triangles", "wall ms", "wall min-max", "gpu ms", "gpu min-max", "cpu ms", "cores", "vert inv");
     out += line;
     for (const BenchResult& r : results) {
         const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
-        std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9zu %10.3f %9.3f-%-9.3f %10.3f %9.3f-%-9.3f %10llu\n",
+        std::snprintf(line, sizeof line, "%-12s %-16s %-12s %9s %9zu %10.3f %9.3f-%-9.3f %10.3f %9.3f-%-9.3f %8.3f %6.2f %10llu\n",
                       r.group.c_str(), r.name.c_str(), to_string(r.shading), size.c_str(), r.triangles, r.wall_ms.median,
-                      r.wall_ms.min, r.wall_ms.max, r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max,
+                      r.wall_ms.min, r.wall_ms.max, r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max, r.cpu_ms, r.cpu_cores,
                       static_cast<unsigned long long>(r.vertex_invocations));
         out += line;
     }

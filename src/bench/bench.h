@@ -36,6 +36,10 @@ struct BenchResult {
     double setup_ms = 0;        // create_renderer: pipeline, buffers, target
     double first_frame_ms = 0;  // the first warm-up frame, which carries lavapipe's JIT
     Spread wall_ms, gpu_ms;
+    // The process's CPU time (user + system, every thread: lavapipe's queue and rasteriser threads
+    // are in it) per timed frame, as glmark2 reports its own with --results cpu; and that time over
+    // the timed loop's wall time: how many of the machine's cores the frames kept busy.
+    double cpu_ms = 0, cpu_cores = 0;
     uint64_t vertex_invocations = 0, fragment_invocations = 0;
 };
 

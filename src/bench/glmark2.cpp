@@ -75,26 +75,31 @@ Glmark2Display::~Glmark2Display() {
     stop_xvfb(pid_t(pid_));
 }
 
-Glmark2Result run_glmark2(const Glmark2Display& display, const std::string& shading, const std::string& model,
-                          uint32_t width, uint32_t height, double duration_s) {
-    static const std::regex result_line(R"((\[shading\][^\n]*FPS:\s*([0-9.]+)\s*FrameTime:\s*([0-9.]+)\s*ms))");
+Glmark2Result parse_glmark2_output(const std::string& text, const std::string& shading) {
+    static const std::regex result_line(
+        R"((\[shading\][^\n]*FPS:\s*([0-9.]+)\s*FrameTime:\s*([0-9.]+)\s*ms(\s*\(User:\s*([0-9.]+)\s*ms,\s*System:\s*([0-9.]+)\s*ms\))?[^\n]*))");
     Glmark2Result r;
     r.shading = shading;
-    char duration[32];
-    std::snprintf(duration, sizeof duration, "%.1f", duration_s);
-    const std::string cmd = "DISPLAY=" + display.name() + " glmark2 --off-screen -s " + std::to_string(width) + "x" +
-                            std::to_string(height) + " -b shading:shading=" + shading + ":model=" + model +
-                            ":duration=" + duration + " 2>&1";
-    const std::string text = run_capture(cmd);
     std::smatch m;
     if (std::regex_search(text, m, result_line)) {
         r.line = m[1];
         r.fps = std::stod(m[2]);
         r.frame_ms = std::stod(m[3]);
+        if (m[4].matched) r.cpu_ms = std::stod(m[5]) + std::stod(m[6]);
     } else {
         r.error = "no result line in glmark2's output";
     }
     return r;
+}
+
+Glmark2Result run_glmark2(const Glmark2Display& display, const std::string& shading, const std::string& model,
+                          uint32_t width, uint32_t height, double duration_s) {
+    char duration[32];
+    std::snprintf(duration, sizeof duration, "%.1f", duration_s);
+    const std::string cmd = "DISPLAY=" + display.name() + " glmark2 --off-screen -s " + std::to_string(width) + "x" +
+                            std::to_string(height) + " -b shading:shading=" + shading + ":model=" + model +
+                            ":duration=" + duration + " --results fps:cpu 2>&1";
+    return parse_glmark2_output(run_capture(cmd), shading);
 }
 
 } // namespace shadelab

@@ -10,6 +10,7 @@ struct Glmark2Result {
     std::string shading;   // glmark2's name: gouraud, phong, blinn-phong-inf
     double fps = 0;
     double frame_ms = 0;   // glmark2's FrameTime: a mean over the run, not a median
+    double cpu_ms = 0;     // its User + System time per frame (--results fps:cpu); 0 if not printed
     std::string line;      // glmark2's result line, as printed
     std::string error;     // empty when the run gave a figure
 };
@@ -29,6 +30,11 @@ private:
     std::string name_;
     int pid_ = 0;
 };
+
+// Reads glmark2's output for its `shading` result line:
+//   [shading] ...: FPS: 93 FrameTime: 10.836 ms (User: 14.480 ms, System: 0.370 ms) CpuBusy: 69%
+// Without such a line the result has `error` set; without the CPU part, cpu_ms stays 0.
+Glmark2Result parse_glmark2_output(const std::string& text, const std::string& shading);
 
 // Runs glmark2's `shading` scene once on `display`, for duration_s seconds, with the model at `model`
 // (glmark2's name, e.g. bunny); a run without a result line comes back with `error` set.
