@@ -211,7 +211,7 @@ int run_bench_command(const BenchArgs& a) {
         if (by_median.empty()) continue;
         j["ratios"].push_back({{"shading", to_string(s)}, {"glmark2", glmark2_name(s)}, {"rounds", rounds},
                                {"ratio", median(by_median)}, {"ratio_mean", median(by_mean)}, {"cpu_ratio", median(by_cpu)}});
-        std::snprintf(line, sizeof line, "  %-12s median of %zu rounds: ratio by median %.3f, by mean %.3f; CPU per frame %.3f\n",
+        std::snprintf(line, sizeof line, "  %-12s median of %zu rounds: ratio by median %.3f, by mean %.3f, by CPU per frame %.3f\n",
                       to_string(s), by_median.size(), median(by_median), median(by_mean), median(by_cpu));
         summary += line;
     }
