@@ -79,6 +79,7 @@ add_library(shadelab_core STATIC
   src/app/view_heatmap.cpp
   src/bench/bench.cpp
   src/bench/glmark2.cpp
+  src/bench/threads.cpp
   src/app/bench_command.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # stb_image_write is compiled in image.cpp; its warnings are its own

@@ -26,6 +26,21 @@ TEST_F(GpuTest, BenchCountsTheCpuTimeOfEveryThread) {
     // No process keeps more cores busy than the machine has.
     EXPECT_GT(r.cpu_cores, 0.0);
     EXPECT_LE(r.cpu_cores, double(std::thread::hardware_concurrency()) + 0.05);
+
+    // Thread by thread (the kernel's schedstat) the same time adds up as the process total does
+    // (getrusage): two counts of one thing through two interfaces. Threads below 0.005 ms a frame are
+    // left out, so the sum may fall a little short, never over.
+    double sum = 0;
+    bool main_seen = false, rasterised = false;
+    for (const ThreadUse& t : r.threads) {
+        sum += t.run_ms;
+        main_seen = main_seen || t.main;
+        rasterised = rasterised || (t.name.rfind("llvmpipe-", 0) == 0 && t.run_ms > 0);
+    }
+    EXPECT_GT(sum, 0.8 * r.cpu_ms);
+    EXPECT_LT(sum, 1.02 * r.cpu_ms + 0.01);
+    EXPECT_TRUE(main_seen) << "the recording thread is not among the busy ones";
+    EXPECT_TRUE(rasterised) << "no llvmpipe rasteriser thread ran: is this lavapipe?";
 }
 
 } // namespace

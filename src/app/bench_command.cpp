@@ -232,6 +232,9 @@ int run_bench_command(const BenchArgs& a) {
         summary += line;
     }
 
+    if (const std::string threads = format_threads(results, "bunny"); !threads.empty())
+        summary += "\nthe bunny's frames thread by thread, ms per frame on a CPU / runnable but waiting for one:\n" + threads;
+
     std::snprintf(line, sizeof line, "\nVkPipelineCache: %zu bytes after the 4 variants; creating them %.2f ms into an empty cache, %.2f ms from its data\n",
                   cache.data_bytes, cache.cold_ms, cache.warm_ms);
     summary += line;

@@ -48,6 +48,13 @@ double process_cpu_ms() {
     return ms(u.ru_utime) + ms(u.ru_stime);
 }
 
+nlohmann::json threads_json(const std::vector<ThreadUse>& threads) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const ThreadUse& t : threads)
+        out.push_back({{"name", t.name}, {"main", t.main}, {"run_ms", t.run_ms}, {"wait_ms", t.wait_ms}});
+    return out;
+}
+
 } // namespace
 
 Spread spread(const std::vector<double>& v) {
@@ -112,11 +119,13 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     try {
         if (warmup > 0) r.first_frame_ms = render_frames(renderer, warmup).wall_ms.front();
+        const std::vector<ThreadSample> threads0 = sample_threads();
         const double cpu0 = process_cpu_ms();
         const auto t1 = std::chrono::steady_clock::now();
         const FrameTimes t = render_frames(renderer, frames);
         const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
         const double cpu_ms = process_cpu_ms() - cpu0;
+        r.threads = thread_use(threads0, sample_threads(), frames);
         r.cpu_ms = cpu_ms / frames;
         r.cpu_cores = elapsed_ms > 0 ? cpu_ms / elapsed_ms : 0;
         r.wall_ms = spread(t.wall_ms);
@@ -176,6 +185,7 @@ nlohmann::json to_json(const BenchResult& r) {
             {"gpu_ms", s(r.gpu_ms)},
             {"cpu_ms", r.cpu_ms},
             {"cpu_cores", r.cpu_cores},
+            {"threads", threads_json(r.threads)},
             {"vertex_invocations", r.vertex_invocations},
             {"fragment_invocations", r.fragment_invocations}};
 }
@@ -193,6 +203,22 @@ std::string format_table(const std::vector<BenchResult>& results) {
                       r.wall_ms.min, r.wall_ms.max, r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max, r.cpu_ms, r.cpu_cores,
                       static_cast<unsigned long long>(r.vertex_invocations));
         out += line;
+    }
+    return out;
+}
+
+std::string format_threads(const std::vector<BenchResult>& results, const std::string& group) {
+    std::string out;
+    char item[160];
+    for (const BenchResult& r : results) {
+        if (r.group != group || r.threads.empty()) continue;
+        std::snprintf(item, sizeof item, "  %-12s %-16s", to_string(r.shading), r.name.c_str());
+        out += item;
+        for (const ThreadUse& t : r.threads) {
+            std::snprintf(item, sizeof item, "  %s%s %.2f / %.2f", t.name.c_str(), t.main ? " (main)" : "", t.run_ms, t.wait_ms);
+            out += item;
+        }
+        out += "\n";
     }
     return out;
 }

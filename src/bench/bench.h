@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/threads.h"
 #include "gpu/context.h"
 #include "render/prepare.h"
 
@@ -40,6 +41,7 @@ struct BenchResult {
     // are in it) per timed frame, as glmark2 reports its own with --results cpu; and that time over
     // the timed loop's wall time: how many of the machine's cores the frames kept busy.
     double cpu_ms = 0, cpu_cores = 0;
+    std::vector<ThreadUse> threads;  // the same time thread by thread, with each one's wait for a core
     uint64_t vertex_invocations = 0, fragment_invocations = 0;
 };
 
@@ -73,5 +75,7 @@ PipelineCacheProbe probe_pipeline_cache(Context& ctx);
 nlohmann::json to_json(const BenchResult& r);
 // A fixed-width table, one row per result.
 std::string format_table(const std::vector<BenchResult>& results);
+// One line per result of `group`: each busy thread's time on a CPU and runnable wait, per frame.
+std::string format_threads(const std::vector<BenchResult>& results, const std::string& group);
 
 } // namespace shadelab
