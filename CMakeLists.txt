@@ -65,6 +65,7 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/render/prepare.cpp
   src/mesh/optimize.cpp
+  src/mesh/back_faces.cpp
   src/render/renderer.cpp
   src/render/auto_tessellation.cpp
   src/app/render_command.cpp

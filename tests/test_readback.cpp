@@ -155,6 +155,48 @@ TEST_F(GpuTest, MirroredObjectShowsOutwardFrontFaces) {
     EXPECT_LE(worst, kTolerance);
 }
 
+// Culling back faces on the CPU (mesh/back_faces.h) changes which triangles reach lavapipe, never what
+// it draws: each oracle scene in each variant gives the same bytes and the same triangle per pixel
+// with it and without it, and the same fragment shader runs (counted before the depth test, so a
+// front face it dropped by mistake would show there even where another covers it), while the vertex
+// shader runs for fewer vertices.
+TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
+    ASSERT_TRUE(test::gpu().has_statistics);
+    struct Frame {
+        Readback pixels;
+        FrameTimes counts;
+    };
+    auto draw = [](const PreparedScene& scene, Shading s, bool cull) {
+        RenderOptions options;
+        options.width = kWidth;
+        options.height = kHeight;
+        options.shading = s;
+        options.write_ids = true;
+        options.cull_on_cpu = cull;
+        Renderer r = create_renderer(test::gpu(), scene, options);
+        Frame f;
+        f.counts = render_frames(r, 1);
+        f.pixels = read_back(r);
+        destroy_renderer(r);
+        return f;
+    };
+    uint64_t vertices_on = 0, vertices_off = 0;
+    for (const OracleCase& c : kOracleScenes) {
+        const PreparedScene scene = prepare_scene(scene_from(c.json));
+        for (Shading s : kAllShadings) {
+            SCOPED_TRACE(std::string(c.name) + " " + to_string(s));
+            const Frame on = draw(scene, s, true), off = draw(scene, s, false);
+            EXPECT_EQ(on.pixels.ids, off.pixels.ids);
+            EXPECT_EQ(on.pixels.color.pixels, off.pixels.color.pixels);
+            EXPECT_EQ(on.counts.fragment_invocations, off.counts.fragment_invocations);
+            EXPECT_LE(on.counts.vertex_invocations, off.counts.vertex_invocations);
+            vertices_on += on.counts.vertex_invocations;
+            vertices_off += off.counts.vertex_invocations;
+        }
+    }
+    EXPECT_LT(double(vertices_on), 0.8 * double(vertices_off));
+}
+
 // The 8-bit target (what `bench` measures by default) holds the float target's picture, converted as
 // Vulkan converts float to UNORM: each byte is one of the two integers nearest 255 * clamp(value).
 TEST_F(GpuTest, EightBitTargetHoldsTheFloatPictureRounded) {

@@ -64,12 +64,12 @@ Spread spread(const std::vector<double>& v) {
 }
 
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
-    const std::vector<std::string> known{"bunny", "meshopt-off", "triangles", "pixels", "floor"};
+    const std::vector<std::string> known{"bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"};
     for (const std::string& g : plan.groups)
         if (std::find(known.begin(), known.end(), g) == known.end())
-            throw InputError("--groups " + g + ": unknown group (bunny, meshopt-off, triangles, pixels, floor)");
+            throw InputError("--groups " + g + ": unknown group (bunny, meshopt-off, cull-off, triangles, pixels, floor)");
     auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
-    if ((wants("bunny") || wants("meshopt-off")) && !std::filesystem::exists(plan.bunny))
+    if ((wants("bunny") || wants("meshopt-off") || wants("cull-off")) && !std::filesystem::exists(plan.bunny))
         throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
 
     std::vector<BenchScene> out;
@@ -78,6 +78,8 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
         out.push_back({"bunny", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings});
     if (wants("meshopt-off"))
         out.push_back({"meshopt-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny, PrepareOptions{false}); }, plan.shadings});
+    if (wants("cull-off"))
+        out.push_back({"cull-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, false});
     if (wants("triangles"))
         for (double t : {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6}) {
             if (t > plan.max_triangles * 1.0001) break;
@@ -114,6 +116,7 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     options.height = scene.height;
     options.shading = shading;
     options.color_format = color_format;
+    options.cull_on_cpu = scene.cull_on_cpu;
     const auto t0 = std::chrono::steady_clock::now();
     Renderer renderer = create_renderer(ctx, std::move(prepared), options);
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

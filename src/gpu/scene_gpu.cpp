@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
 
 #include "mesh/normals.h"
 
@@ -14,25 +15,27 @@ GpuMesh upload_mesh(const Context& ctx, const PreparedObject& object, Shading sh
     GpuMesh m;
     m.mirrored = object.mirrored;
     const Mesh& mesh = object.mesh;
-    if (shading == Shading::Flat) {
-        const FlatMesh f = flat_mesh(mesh);
-        m.count = uint32_t(f.indices.size());
-        if (m.count == 0) return m;
-        m.vertices = create_buffer_with(ctx, f.vertices.data(), f.vertices.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-        m.indices = create_buffer_with(ctx, f.indices.data(), f.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-        return m;
-    }
+    if (mesh.indices.empty()) return m;
     std::vector<float> v;
-    v.reserve(mesh.positions.size() * 6);
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::vec3& p = mesh.positions[i];
-        const glm::vec3& n = mesh.normals[i];
-        v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    if (shading == Shading::Flat) {
+        FlatMesh f = flat_mesh(mesh);  // the mesh's triangles in its order, so the planes below fit it too
+        v = std::move(f.vertices);
+        m.all_indices = std::move(f.indices);
+    } else {
+        v.reserve(mesh.positions.size() * 6);
+        for (size_t i = 0; i < mesh.positions.size(); ++i) {
+            const glm::vec3& p = mesh.positions[i];
+            const glm::vec3& n = mesh.normals[i];
+            v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+        }
+        m.all_indices = mesh.indices;
     }
-    m.count = uint32_t(mesh.indices.size());
-    if (m.count == 0) return m;
+    m.count = uint32_t(m.all_indices.size());
     m.vertices = create_buffer_with(ctx, v.data(), v.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    m.indices = create_buffer_with(ctx, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    m.indices = create_buffer_with(ctx, m.all_indices.data(), m.all_indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    m.faces = face_planes(mesh.positions, mesh.indices);
+    m.drawn_triangles.resize(m.all_indices.size() / 3);
+    std::iota(m.drawn_triangles.begin(), m.drawn_triangles.end(), 0u);
     return m;
 }
 
@@ -153,6 +156,19 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
         throw;
     }
     return g;
+}
+
+void cull_back_faces(GpuScene& g, const PreparedScene& scene, bool number_triangles) {
+    for (size_t i = 0; i < g.meshes.size() && i < scene.objects.size(); ++i) {
+        GpuMesh& m = g.meshes[i];
+        if (m.all_indices.empty()) continue;
+        // The test is on the object's own planes, so the eye goes into object space instead.
+        const glm::dvec4 eye = glm::inverse(scene.objects[i].model) * glm::dvec4(scene.scene.camera.eye, 1.0);
+        const uint32_t kept = keep_front_faces(m.faces, m.all_indices.data(), glm::vec3(glm::dvec3(eye) / eye.w),
+                                               static_cast<uint32_t*>(m.indices.mapped),
+                                               number_triangles ? m.drawn_triangles.data() : nullptr);
+        m.count = 3 * kept;
+    }
 }
 
 void destroy_gpu_scene(const Context& ctx, GpuScene& g) {

@@ -8,6 +8,7 @@
 
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
+#include "mesh/back_faces.h"
 #include "render/prepare.h"
 
 namespace shadelab {
@@ -37,10 +38,16 @@ static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataS
 
 struct GpuMesh {
     Buffer vertices;
-    Buffer indices;
-    uint32_t count = 0;   // indices, or vertices when there are no indices
+    Buffer indices;       // what is drawn: every triangle, until cull_back_faces keeps fewer
+    uint32_t count = 0;   // indices drawn, or vertices when there are no indices
     bool mirrored = false;
     DrawData draw;        // pushed before its draw
+    // For cull_back_faces: every triangle's indices and plane, and the mesh's number of each triangle
+    // drawn, which turns gl_PrimitiveID back into the mesh's triangle for the oracle (kept up to date
+    // only when asked for).
+    std::vector<uint32_t> all_indices;
+    FacePlanes faces;
+    std::vector<uint32_t> drawn_triangles;
 };
 
 struct GpuScene {
@@ -73,5 +80,11 @@ FlatMesh flat_mesh(const Mesh& mesh);
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect);
 void destroy_gpu_scene(const Context& ctx, GpuScene& scene);
+
+// Rewrites each mesh's index buffer with the triangles that may face the scene's camera
+// (mesh/back_faces.h). Call it before recording a frame whenever the camera may have moved, and only
+// while no submitted frame still reads the buffers. `number_triangles` also fills drawn_triangles,
+// which only a frame that writes primitive IDs needs.
+void cull_back_faces(GpuScene& gpu, const PreparedScene& scene, bool number_triangles);
 
 } // namespace shadelab

@@ -74,6 +74,7 @@ void update_uniforms(Renderer& r) {
         std::memcpy(static_cast<ObjectData*>(r.gpu.objects.mapped) + i, &object, sizeof(object));
         r.gpu.meshes[i].draw = draw_data(r.scene.objects[i], uint32_t(i));
     }
+    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
 }
 
 FrameTimes render_frames(Renderer& r, int frames) {
@@ -84,6 +85,7 @@ FrameTimes render_frames(Renderer& r, int frames) {
     const glm::vec3 background(r.scene.scene.background);
     for (int f = 0; f < frames; ++f) {
         auto start = std::chrono::steady_clock::now();
+        if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
         VK_CHECK(vkResetCommandBuffer(r.cmd, 0));
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -125,6 +127,12 @@ Readback read_back(Renderer& r) {
     if (r.options.write_ids) {
         out.ids.resize(out.color.pixels.size());
         std::memcpy(out.ids.data(), r.id_readback.mapped, out.ids.size() * sizeof(glm::uvec2));
+        // gl_PrimitiveID counts the triangles drawn, which culling on the CPU made fewer.
+        for (glm::uvec2& id : out.ids) {
+            if (id.x == 0 || id.x > r.gpu.meshes.size()) continue;
+            const std::vector<uint32_t>& drawn = r.gpu.meshes[id.x - 1].drawn_triangles;
+            if (id.y < drawn.size()) id.y = drawn[id.y];
+        }
     }
     return out;
 }

@@ -14,6 +14,9 @@ struct RenderOptions {
     Shading shading = Shading::Phong;
     uint32_t terms = SHADELAB_TERM_ALL;
     bool write_ids = false;  // also render the (object + 1, primitive) attachment, for the oracle
+    // Back faces dropped on the CPU before each frame (mesh/back_faces.h), not after lavapipe has
+    // shaded their vertices; off leaves culling to the rasteriser alone. The picture is the same.
+    bool cull_on_cpu = true;
     // kColorFormat (float; NaN and values above 1 stay visible to the metrics) or kColorFormat8 (what a
     // displayed frame needs: `bench` measures it by default). read_back gives floats either way.
     VkFormat color_format = kColorFormat;
@@ -46,7 +49,7 @@ struct FrameTimes {
 
 struct Readback {
     ImageF color;                   // linear float, straight from the float target, or bytes / 255
-    std::vector<glm::uvec2> ids;    // per pixel (object + 1, primitive); empty without write_ids
+    std::vector<glm::uvec2> ids;    // per pixel (object + 1, the mesh's triangle); empty without write_ids
 };
 
 // Checks the size against the device's limits (InputError) and builds everything (EnvironmentError).
@@ -57,7 +60,8 @@ void destroy_renderer(Renderer& renderer);
 // (aspect from the options' size). Meshes, the light count and the variant stay as they are.
 void update_uniforms(Renderer& renderer);
 
-// Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one.
+// Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one. Each frame's
+// time includes culling its back faces on the CPU, as a camera that moves every frame would need.
 FrameTimes render_frames(Renderer& renderer, int frames);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
