@@ -81,11 +81,13 @@ add_library(shadelab_core STATIC
   src/bench/bench.cpp
   src/bench/glmark2.cpp
   src/bench/threads.cpp
-  src/app/bench_command.cpp)
+  src/app/bench_command.cpp
+  src/app/tool_script.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # stb_image_write is compiled in image.cpp; its warnings are its own
-# Where `shadelab compare` finds tools/charts.py (SHADELAB_CHARTS overrides it at run time).
-set_source_files_properties(src/app/compare_command.cpp src/app/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+# Where `compare` and `bench` find tools/charts.py and tools/bench_chart.py (SHADELAB_CHARTS and
+# SHADELAB_BENCH_CHART override them at run time).
+set_source_files_properties(src/app/tool_script.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders

@@ -10,18 +10,14 @@
 #include <thread>
 
 #include <sys/utsname.h>
-#include <sys/wait.h>
 
+#include "app/tool_script.h"
 #include "bench/bench.h"
 #include "bench/glmark2.h"
 #include "gpu/pipelines.h"
 #include "render/renderer.h"  // median
 #include "util/error.h"
 #include "util/split.h"
-
-#ifndef SHADELAB_SOURCE_DIR
-#define SHADELAB_SOURCE_DIR "."
-#endif
 
 namespace shadelab {
 
@@ -87,18 +83,10 @@ const BenchResult* find(const std::vector<BenchResult>& rs, const std::string& g
 }
 
 void draw_charts(const std::filesystem::path& out) {
-    std::filesystem::path script = SHADELAB_SOURCE_DIR "/tools/bench_chart.py";
-    std::error_code ec;
-    const auto installed = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/shadelab/bench_chart.py";
-    if (!ec && std::filesystem::exists(installed)) script = installed;
-    if (const char* env = std::getenv("SHADELAB_BENCH_CHART")) script = env;
-    if (!std::filesystem::exists(script)) {
-        std::fprintf(stderr, "shadelab: charts skipped: %s not found (set SHADELAB_BENCH_CHART)\n", script.c_str());
-        return;
-    }
-    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + (out / "bench.json").string() + "' '" + out.string() + "'";
-    const int status = std::system(cmd.c_str());
-    if (status != 0) std::fprintf(stderr, "shadelab: charts: %s exited with status %d\n", script.c_str(), WEXITSTATUS(status));
+    const std::filesystem::path script = find_tool_script("bench_chart.py", "SHADELAB_BENCH_CHART");
+    if (script.empty()) return;
+    const int status = run_tool_script(script, {out / "bench.json", out});
+    if (status != 0) std::fprintf(stderr, "shadelab: charts: %s exited with status %d\n", script.c_str(), status);
 }
 
 } // namespace

@@ -6,17 +6,13 @@
 #include <map>
 #include <sstream>
 
-#include <sys/wait.h>
 
 #include "app/render_command.h"
+#include "app/tool_script.h"
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/split.h"
-
-#ifndef SHADELAB_SOURCE_DIR
-#define SHADELAB_SOURCE_DIR "."
-#endif
 
 namespace shadelab {
 
@@ -107,21 +103,11 @@ void progress(bool quiet, size_t done, size_t total, const std::string& label) {
 
 // Draws the charts and the report with Debian's matplotlib; a missing Python or matplotlib is one line.
 void draw_charts(const std::filesystem::path& out) {
-    // SHADELAB_CHARTS, else the installed copy beside the binary (PREFIX/share/shadelab), else the source tree.
-    std::filesystem::path script = SHADELAB_SOURCE_DIR "/tools/charts.py";
-    std::error_code ec;
-    const auto installed = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/shadelab/charts.py";
-    if (!ec && std::filesystem::exists(installed)) script = installed;
-    if (const char* env = std::getenv("SHADELAB_CHARTS")) script = env;
-    if (!std::filesystem::exists(script)) {
-        std::fprintf(stderr, "shadelab: charts skipped: %s not found (set SHADELAB_CHARTS)\n", script.c_str());
-        return;
-    }
-    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'";
+    const std::filesystem::path script = find_tool_script("charts.py", "SHADELAB_CHARTS");
+    if (script.empty()) return;
     // Exit 3: no matplotlib, which the script has said in its one line; the report is written without charts.
-    const int status = std::system(cmd.c_str());
-    if (status != 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 3))
-        std::fprintf(stderr, "shadelab: charts failed: %s exited with status %d\n", script.c_str(), status);
+    const int status = run_tool_script(script, {out});
+    if (status != 0 && status != 3) std::fprintf(stderr, "shadelab: charts failed: %s exited with status %d\n", script.c_str(), status);
 }
 
 void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, const std::vector<Row>& rows, bool charts) {
