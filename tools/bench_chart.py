@@ -61,27 +61,34 @@ def main():
         data = json.load(f)
     out_dir = sys.argv[2]
     results = data["results"]
-    panels = [("triangles", "triangles", "triangles (sphere, 512x512)"),
-              ("pixels", "pixels", "pixels (default scene, 256^2 .. 2048^2)")]
+    panels = [("triangles", "triangles", "triangles (sphere, {size})"),
+              ("pixels", "pixels", "pixels (default scene, {sides})")]
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
     slopes = {}
     for ax, (group, key, label) in zip(axes, panels):
+        # The axis says what this run swept, which --max-triangles and --max-size may have trimmed.
+        rows = [r for r in results if r["group"] == group]
+        sizes = sorted({(r["width"], r["height"]) for r in rows})
+        label = label.format(size=", ".join(f"{w}x{h}" for w, h in sizes) or "none",
+                             sides=f"{sizes[0][0]}^2 .. {sizes[-1][0]}^2" if sizes else "none")
         for shading, pts in series(results, group, key).items():
             if len(pts) < 2:
                 continue
             xs = [p[0] for p in pts]
             ys = [p[1] for p in pts]
             k = slope(xs, ys)
-            # The upper half of the sweep, where the fixed cost per frame weighs least.
+            # The upper half of the sweep, where the fixed cost per frame weighs least; a sweep of two
+            # points has no half with a slope of its own (None, null in slopes.json).
             half = pts[len(pts) // 2:]
-            k_top = slope([p[0] for p in half], [p[1] for p in half]) if len(half) >= 2 else float("nan")
+            k_top = slope([p[0] for p in half], [p[1] for p in half]) if len(half) >= 2 else None
+            top = f" (upper half {k_top:.2f})" if k_top is not None else ""
             a, b, r2 = linear_fit(xs, ys)
             step, step_from, step_to = steepest_step(xs, ys)
             slopes.setdefault(group, {})[shading] = {
                 "slope": k, "slope_upper_half": k_top,
                 "linear_fit": {"fixed_ms": a, "ms_per_unit": b, "r2": r2},
                 "steepest_step": {"slope": step, "from": step_from, "to": step_to}}
-            line, = ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f} (upper half {k_top:.2f}); "
+            line, = ax.loglog(xs, ys, "o-", label=f"{shading}: slope {k:.2f}{top}; "
                                                  f"{a:.2f} ms + linear, R² {r2:.3f}")
             # The fitted straight line, dashed: on log-log axes a + b*x bends from flat to slope 1. Drawn
             # only down to half the smallest measured time: with a negative a (a sweep that grows faster
@@ -92,7 +99,10 @@ def main():
         ax.set_xlabel(label)
         ax.set_ylabel("wall ms per frame (median)")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
+        else:  # a run with --groups that left this sweep out (or gave it fewer than two points)
+            ax.text(0.5, 0.5, "not swept in this run", ha="center", va="center", transform=ax.transAxes)
     machine = data.get("machine", {})
     fig.suptitle(f"shadelab bench on {machine.get('device', '?')}, {machine.get('hardware_concurrency', '?')} cores, "
                  f"LP_NUM_THREADS={machine.get('LP_NUM_THREADS') or 'unset'}, {data.get('frames')} frames per point", fontsize=10)
@@ -104,7 +114,8 @@ def main():
     for group, per in slopes.items():
         for shading, s in per.items():
             st = s["steepest_step"]
-            print(f"slope {group:9s} {shading:12s} {s['slope']:.3f} (upper half {s['slope_upper_half']:.3f}); "
+            top = f" (upper half {s['slope_upper_half']:.3f})" if s["slope_upper_half"] is not None else ""
+            print(f"slope {group:9s} {shading:12s} {s['slope']:.3f}{top}; "
                   f"ms = {s['linear_fit']['fixed_ms']:.3f} + {s['linear_fit']['ms_per_unit']:.3e} x, "
                   f"R^2 {s['linear_fit']['r2']:.4f}; "
                   f"steepest step {st['slope']:.3f} ({st['from']:g} -> {st['to']:g})")
