@@ -41,7 +41,18 @@ gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_bench_gpu.cpp oracle_check.cpp
   gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
-gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu)
+# Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each
+# process creates a Vulkan instance and device with the validation layer (0.2-0.4 s), which was over
+# three quarters of these tests' time when each of the 142 had a process of its own (59 s of CPU against
+# 11 s for the tests themselves). Sharding covers every test by construction, new ones included; a
+# failure names its test in the output. One test alone: `build/tests/shadelab_gpu_tests --gtest_filter=NAME`.
+set(SHADELAB_GPU_SHARDS 4)
+math(EXPR last_shard "${SHADELAB_GPU_SHARDS} - 1")
+foreach(shard RANGE ${last_shard})
+  add_test(NAME gpu.shard${shard} COMMAND shadelab_gpu_tests)
+  set_tests_properties(gpu.shard${shard} PROPERTIES LABELS gpu
+    ENVIRONMENT "GTEST_TOTAL_SHARDS=${SHADELAB_GPU_SHARDS};GTEST_SHARD_INDEX=${shard}")
+endforeach()
 
 # The command line: exit codes, messages, the PNG written.
 include(cli_tests.cmake)
