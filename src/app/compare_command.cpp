@@ -6,7 +6,6 @@
 #include <map>
 #include <sstream>
 
-
 #include "app/render_command.h"
 #include "app/tool_script.h"
 #include "compare/results.h"
