@@ -25,7 +25,8 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     CLI::App* cmd = app.add_subcommand("bench", "Steady-state frame times per variant: bunny, triangle and pixel sweeps, floor, glmark2");
     cmd->add_option("--frames", a.frames, "Timed frames per variant and scene, after the warm-up")->check(CLI::Range(1, 100000))->capture_default_str();
     cmd->add_option("--warmup", a.warmup, "Untimed frames first (the first carries the JIT)")->check(CLI::Range(0, 100000))->capture_default_str();
-    cmd->add_option("--groups", a.groups, "Comma-separated: bunny, meshopt-off, cull-off, triangles, pixels, floor")->capture_default_str();
+    a.groups = join(kBenchGroups, ",");
+    cmd->add_option("--groups", a.groups, "Comma-separated: " + join(kBenchGroups, ", "))->capture_default_str();
     cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
     cmd->add_option("--target", a.target, "Colour target: unorm8 (a display frame, like glmark2's RGBA8) or float (render's and compare's)")
         ->check(CLI::IsMember({"unorm8", "float"}))->capture_default_str();

@@ -10,7 +10,7 @@ namespace shadelab {
 struct BenchArgs {
     int frames = 200;  // timed, per variant and scene
     int warmup = 20;
-    std::string groups = "bunny,meshopt-off,cull-off,triangles,pixels,floor";
+    std::string groups;  // comma-separated; add_bench_command starts it at every group (kBenchGroups)
     std::string shading = "flat,gouraud,phong,blinn-phong";
     std::string bunny = "/usr/share/glmark2/models/bunny.obj";
     std::string target = "unorm8";  // or "float": the colour target's format

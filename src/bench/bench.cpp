@@ -12,6 +12,7 @@
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/split.h"
 
 namespace shadelab {
 namespace {
@@ -64,10 +65,9 @@ Spread spread(const std::vector<double>& v) {
 }
 
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
-    const std::vector<std::string> known{"bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"};
     for (const std::string& g : plan.groups)
-        if (std::find(known.begin(), known.end(), g) == known.end())
-            throw InputError("--groups " + g + ": unknown group (bunny, meshopt-off, cull-off, triangles, pixels, floor)");
+        if (std::find(kBenchGroups.begin(), kBenchGroups.end(), g) == kBenchGroups.end())
+            throw InputError("--groups " + g + ": unknown group (" + join(kBenchGroups, ", ") + ")");
     auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
     if ((wants("bunny") || wants("meshopt-off") || wants("cull-off")) && !std::filesystem::exists(plan.bunny))
         throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");

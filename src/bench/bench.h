@@ -14,9 +14,12 @@
 
 namespace shadelab {
 
+// Every group `bench` knows, in the order it runs them; by default it runs them all.
+inline const std::vector<std::string> kBenchGroups{"bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"};
+
 // One scene at one size; each listed variant is measured on it.
 struct BenchScene {
-    std::string group;  // "bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"
+    std::string group;  // one of kBenchGroups
     std::string name;   // "bunny", "sphere-1000", "default-512", "empty", "fullscreen-quad"
     uint32_t width = 512, height = 512;
     std::function<PreparedScene()> make;  // built only when its turn comes, so a 10^6 sphere is not held long
@@ -52,7 +55,7 @@ Spread spread(const std::vector<double>& values);
 // 512x512, the default scene at 256^2 up to max_side^2, and the floor at 800x600.
 struct BenchPlan {
     std::string bunny = "/usr/share/glmark2/models/bunny.obj";
-    std::vector<std::string> groups{"bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"};
+    std::vector<std::string> groups = kBenchGroups;
     std::vector<Shading> shadings{Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong};
     double max_triangles = 1e6;
     uint32_t max_side = 2048;

@@ -15,4 +15,11 @@ inline std::vector<std::string> split_commas(const std::string& text) {
     return out;
 }
 
+// The items with `separator` between them: the other way round.
+inline std::string join(const std::vector<std::string>& items, const std::string& separator) {
+    std::string out;
+    for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+    return out;
+}
+
 } // namespace shadelab
