@@ -39,7 +39,7 @@ static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataS
 struct GpuMesh {
     Buffer vertices;
     Buffer indices;       // what is drawn: every triangle, until cull_back_faces keeps fewer
-    uint32_t count = 0;   // indices drawn, or vertices when there are no indices
+    uint32_t count = 0;   // indices drawn; 0 for a mesh without triangles, which has no buffers
     bool mirrored = false;
     DrawData draw;        // pushed before its draw
     // For cull_back_faces: every triangle's indices and plane, and the mesh's number of each triangle
