@@ -16,5 +16,5 @@ void main() {
     gl_Position = frame.view_proj * (object.model * vec4(in_position, 1.0));
     vec3 C = (object.model * vec4(in_centroid, 1.0)).xyz;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * in_face_normal);
-    out_color = illuminate(C, N, draw.material);
+    out_color = illuminate(C, N, object_material());
 }

@@ -14,5 +14,5 @@ void main() {
     vec4 P = object.model * vec4(in_position, 1.0);
     gl_Position = frame.view_proj * P;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * in_normal);
-    out_color = illuminate(P.xyz, N, draw.material);
+    out_color = illuminate(P.xyz, N, object_material());
 }

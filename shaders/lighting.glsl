@@ -30,10 +30,10 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
     vec3 md = material.diffuse.rgb;
     vec3 ms = material.specular.rgb;
     float n = material.specular.w;
-    vec3 V = safe_normalize(frame.eye.xyz - P);
+    vec3 V = safe_normalize(scene_eye() - P);
     vec3 I = vec3(0.0);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
-        LightData light = frame.lights[i];
+        LightData light = scene_light(i);
         vec3 la = light.ambient.rgb;
         vec3 ld = light.diffuse.rgb;
         vec3 ls = light.specular.rgb;

@@ -9,5 +9,5 @@ layout(location = 1) in vec3 in_normal;
 void main() {
     // Interpolated unit vectors are shorter than unit: renormalise before lighting.
     vec3 N = safe_normalize(in_normal);
-    write_output(illuminate(in_position, N, draw.material), draw.object);
+    write_output(illuminate(in_position, N, object_material()), draw.object);
 }

@@ -82,5 +82,5 @@ void main() {
     vec4 clip = frame.view_proj * P;
     gl_FragDepth = clip.z / clip.w;
     vec3 N = safe_normalize(mat3(object.normal_matrix) * n);
-    write_output(illuminate(P.xyz, N, draw.material), draw.object);
+    write_output(illuminate(P.xyz, N, object_material()), draw.object);
 }

@@ -14,6 +14,16 @@
 #define SHADELAB_SPEC_LIGHT_COUNT 0
 #define SHADELAB_SPEC_TERMS 1
 #define SHADELAB_SPEC_BLINN 2
+// The scene's inputs baked into a pipeline (RenderOptions::bake_scene, scene.glsl): which parts are
+// baked (SHADELAB_BAKED_* bits), then one float per constant ID from SHADELAB_SPEC_EYE on.
+#define SHADELAB_SPEC_BAKED 3
+#define SHADELAB_SPEC_EYE 4           // x, y, z
+#define SHADELAB_SPEC_MATERIAL 7      // ma rgb, md rgb, ms rgb, shininess n
+#define SHADELAB_SPEC_LIGHTS 17       // per light: position xyzw, la rgb, ld rgb, ls rgb
+#define SHADELAB_SPEC_LIGHT_STRIDE 13
+#define SHADELAB_SPEC_END (SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE * SHADELAB_MAX_LIGHTS)
+#define SHADELAB_BAKED_FRAME 1        // the eye and the lights
+#define SHADELAB_BAKED_MATERIAL 2     // the one material every object has
 
 // Descriptor bindings of set 0.
 #define SHADELAB_BINDING_FRAME 0

@@ -197,6 +197,125 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
     EXPECT_LT(double(vertices_on), 0.8 * double(vertices_off));
 }
 
+// Baking the scene into the pipeline (RenderOptions::bake_scene) changes where the shaders read the
+// eye, the lights and the material from, never what they compute: each oracle scene, and one with all
+// eight lights in different colours, gives the same bytes in each variant baked and read from the buffers.
+TEST_F(GpuTest, BakingTheSceneChangesTheCodeNotThePicture) {
+    auto draw = [](const PreparedScene& scene, Shading s, bool bake) {
+        RenderOptions options;
+        options.width = kWidth;
+        options.height = kHeight;
+        options.shading = s;
+        options.write_ids = true;
+        options.bake_scene = bake;
+        Renderer r = create_renderer(test::gpu(), scene, options);
+        render_frames(r, 1);
+        Readback back = read_back(r);
+        destroy_renderer(r);
+        return back;
+    };
+    std::vector<std::pair<std::string, PreparedScene>> scenes;
+    for (const OracleCase& c : kOracleScenes) scenes.emplace_back(c.name, prepare_scene(scene_from(c.json)));
+    std::string lights;
+    for (int i = 0; i < SHADELAB_MAX_LIGHTS; ++i) {
+        const double a = 0.8 * i;
+        lights += std::string(i ? "," : "") + "{\"position\": [" + std::to_string(2 * std::cos(a)) + ", " +
+                  std::to_string(1.5 - 0.4 * i) + ", " + std::to_string(2 * std::sin(a) + 1) + "], \"diffuse\": [" +
+                  std::to_string(0.05 * i) + ", 0.1, " + std::to_string(0.3 - 0.03 * i) + "], \"specular\": [0.1, " +
+                  std::to_string(0.02 * i) + ", 0.1], \"ambient\": [0.01, 0.0, " + std::to_string(0.005 * i) + "]}";
+    }
+    scenes.emplace_back("eight_lights", prepare_scene(scene_from("{\"lights\": [" + lights + "]}")));
+    ASSERT_EQ(scenes.back().second.scene.lights.size(), size_t(SHADELAB_MAX_LIGHTS));
+    for (const auto& [name, scene] : scenes) {
+        for (Shading s : kAllShadings) {
+            SCOPED_TRACE(name + " " + to_string(s));
+            const Readback baked = draw(scene, s, true), read = draw(scene, s, false);
+            EXPECT_EQ(baked.ids, read.ids);
+            EXPECT_EQ(baked.color.pixels, read.color.pixels);
+        }
+    }
+}
+
+// What is baked: the eye and every light always, the material only when every object has the same one,
+// each float where shared.h puts its constant ID.
+TEST(BakeScene, PutsEachValueAtItsConstantId) {
+    auto at = [](const BakedScene& b, int id) { return b.values[size_t(id - SHADELAB_SPEC_EYE)]; };
+    const PreparedScene one = prepare_scene(scene_from(R"({"camera": {"eye": [0.5, 1.5, 4]},
+        "lights": [{"position": [1, 2, 3], "diffuse": [0.7, 0.6, 0.5]}, {"type": "directional", "direction": [0, 0, -2],
+        "specular": [0.25, 0.5, 0.75]}], "objects": [{"material": {"ambient": [0.1, 0.2, 0.3], "shininess": 40}}]})"));
+    const BakedScene b = bake_scene(one);
+    EXPECT_EQ(b.parts, SHADELAB_BAKED_FRAME | SHADELAB_BAKED_MATERIAL);
+    EXPECT_EQ(at(b, SHADELAB_SPEC_EYE + 1), 1.5f);
+    const int l0 = SHADELAB_SPEC_LIGHTS, l1 = SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE;
+    EXPECT_EQ(at(b, l0 + 2), 3.0f);   // position z
+    EXPECT_EQ(at(b, l0 + 3), 1.0f);   // w = 1: a point light
+    EXPECT_EQ(at(b, l0 + 8), 0.6f);   // ld green
+    EXPECT_EQ(at(b, l1 + 2), 2.0f);   // -direction as written (the shader normalises it)
+    EXPECT_EQ(at(b, l1 + 3), 0.0f);   // w = 0: directional
+    EXPECT_EQ(at(b, l1 + 12), 0.75f); // ls blue
+    EXPECT_EQ(at(b, SHADELAB_SPEC_MATERIAL + 2), 0.3f);  // ma blue
+    EXPECT_EQ(at(b, SHADELAB_SPEC_MATERIAL + 9), 40.0f); // shininess
+    EXPECT_EQ(at(b, SHADELAB_SPEC_LIGHTS + 2 * SHADELAB_SPEC_LIGHT_STRIDE), 0.0f);  // no third light
+
+    const PreparedScene two = prepare_scene(scene_from(R"({"objects": [{"mesh": {"primitive": "sphere"}},
+        {"mesh": {"primitive": "cube"}, "material": {"shininess": 5}}]})"));
+    EXPECT_EQ(bake_scene(two).parts, SHADELAB_BAKED_FRAME);
+}
+
+// And the baked pipeline does read the constants: with the eye, the lights and the material wiped
+// from the buffers and the push constants behind its back, it draws the same picture, where one that
+// reads them draws another.
+TEST_F(GpuTest, ABakedPipelineReadsNoLightingFromTheBuffers) {
+    const PreparedScene scene = prepare_scene(scene_from(R"({"camera": {"eye": [0.3, 0.4, 3]}})"));
+    for (Shading s : kAllShadings) {
+        for (bool bake : {true, false}) {
+            SCOPED_TRACE(std::string(to_string(s)) + (bake ? " baked" : " read"));
+            RenderOptions options;
+            options.width = kWidth;
+            options.height = kHeight;
+            options.shading = s;
+            options.bake_scene = bake;
+            Renderer r = create_renderer(test::gpu(), scene, options);
+            render_frames(r, 1);
+            const Readback before = read_back(r);
+            FrameData* frame = static_cast<FrameData*>(r.gpu.frame.mapped);
+            frame->eye = glm::vec4(0.0f);
+            for (LightData& light : frame->lights) light = LightData{};
+            for (GpuMesh& m : r.gpu.meshes) m.draw.ambient = m.draw.diffuse = m.draw.specular = glm::vec4(0.0f);
+            render_frames(r, 1);
+            const Readback after = read_back(r);
+            destroy_renderer(r);
+            if (bake) EXPECT_EQ(before.color.pixels, after.color.pixels);
+            else EXPECT_NE(before.color.pixels, after.color.pixels);
+        }
+    }
+}
+
+// A baked renderer whose light moves builds a new pipeline in update_uniforms: its next frame is the
+// one a renderer made for the moved light draws, and not the old one.
+TEST_F(GpuTest, BakedRendererFollowsAMovedLight) {
+    PreparedScene scene = prepare_scene(scene_from(R"({"lights": [{"position": [2, 2, 2]}]})"));
+    RenderOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    Renderer r = create_renderer(test::gpu(), scene, options);
+    render_frames(r, 1);
+    const Readback before = read_back(r);
+    r.scene.scene.lights[0].position = glm::dvec3(-2, 1, 2);
+    update_uniforms(r);
+    render_frames(r, 1);
+    const Readback after = read_back(r);
+    destroy_renderer(r);
+
+    scene.scene.lights[0].position = glm::dvec3(-2, 1, 2);
+    Renderer fresh = create_renderer(test::gpu(), scene, options);
+    render_frames(fresh, 1);
+    const Readback want = read_back(fresh);
+    destroy_renderer(fresh);
+    EXPECT_NE(before.color.pixels, after.color.pixels);
+    EXPECT_EQ(after.color.pixels, want.color.pixels);
+}
+
 // The 8-bit target (what `bench` measures by default) holds the float target's picture, converted as
 // Vulkan converts float to UNORM: each byte is one of the two integers nearest 255 * clamp(value).
 TEST_F(GpuTest, EightBitTargetHoldsTheFloatPictureRounded) {

@@ -16,6 +16,7 @@ RenderOptions options_for(const ViewState& st, Shading shading, VkExtent2D exten
     o.height = extent.height;
     o.shading = shading;
     o.terms = st.terms;  // the heat map's reference too: like is compared with like
+    o.bake_scene = false;  // the camera, lights and materials may change every frame
     return o;
 }
 

@@ -69,7 +69,7 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
         if (std::find(kBenchGroups.begin(), kBenchGroups.end(), g) == kBenchGroups.end())
             throw InputError("--groups " + g + ": unknown group (" + join(kBenchGroups, ", ") + ")");
     auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
-    if ((wants("bunny") || wants("meshopt-off") || wants("cull-off")) && !std::filesystem::exists(plan.bunny))
+    if ((wants("bunny") || wants("meshopt-off") || wants("cull-off") || wants("bake-off")) && !std::filesystem::exists(plan.bunny))
         throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
 
     std::vector<BenchScene> out;
@@ -80,6 +80,11 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
         out.push_back({"meshopt-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny, PrepareOptions{false}); }, plan.shadings});
     if (wants("cull-off"))
         out.push_back({"cull-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, false});
+    if (wants("bake-off")) {
+        out.push_back({"bake-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, true, false});
+        out.push_back({"bake-off", "fullscreen-quad", 800, 600, [] { return prepare_scene(fullscreen_scene()); }, plan.shadings,
+                       true, false});
+    }
     if (wants("triangles"))
         for (double t : {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6}) {
             if (t > plan.max_triangles * 1.0001) break;
@@ -117,6 +122,7 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     options.shading = shading;
     options.color_format = color_format;
     options.cull_on_cpu = scene.cull_on_cpu;
+    options.bake_scene = scene.bake_scene;
     const auto t0 = std::chrono::steady_clock::now();
     Renderer renderer = create_renderer(ctx, std::move(prepared), options);
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

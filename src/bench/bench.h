@@ -15,7 +15,7 @@
 namespace shadelab {
 
 // Every group `bench` knows, in the order it runs them; by default it runs them all.
-inline const std::vector<std::string> kBenchGroups{"bunny", "meshopt-off", "cull-off", "triangles", "pixels", "floor"};
+inline const std::vector<std::string> kBenchGroups{"bunny", "meshopt-off", "cull-off", "bake-off", "triangles", "pixels", "floor"};
 
 // One scene at one size; each listed variant is measured on it.
 struct BenchScene {
@@ -25,6 +25,7 @@ struct BenchScene {
     std::function<PreparedScene()> make;  // built only when its turn comes, so a 10^6 sphere is not held long
     std::vector<Shading> shadings;
     bool cull_on_cpu = true;  // RenderOptions::cull_on_cpu; off for the "cull-off" group
+    bool bake_scene = true;   // RenderOptions::bake_scene; off for the "bake-off" group
 };
 
 // A series of frame times. The mean is there to set beside glmark2's FrameTime, which is one too.

@@ -130,7 +130,9 @@ std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene
         for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
     }
     std::vector<Highlight> out;
-    Renderer r = create_renderer(ctx, scene, specular);
+    RenderOptions moving = specular;
+    moving.bake_scene = false;  // the light moves every step: read it from the buffer, not a new pipeline
+    Renderer r = create_renderer(ctx, scene, moving);
     try {
         for (const glm::dvec3& p : positions) {
             r.scene.scene.lights[0].position = p;

@@ -24,12 +24,22 @@ struct PipelineLayout {
 PipelineLayout create_pipeline_layout(const Context& ctx);
 void destroy_pipeline_layout(const Context& ctx, PipelineLayout& layout);
 
+// The scene's inputs compiled into a pipeline as specialisation constants (scene.glsl): `parts` says
+// which (SHADELAB_BAKED_* bits; 0 reads them all from the buffers), and values[id - SHADELAB_SPEC_EYE]
+// is the float of constant ID id (shared.h gives the layout). bake_scene in gpu/scene_gpu.h fills it.
+struct BakedScene {
+    int32_t parts = 0;
+    std::array<float, SHADELAB_SPEC_END - SHADELAB_SPEC_EYE> values{};
+    bool operator==(const BakedScene&) const = default;
+};
+
 struct PipelineKey {
     Shading shading = Shading::Phong;
     int light_count = 1;                   // 0..SHADELAB_MAX_LIGHTS
     uint32_t terms = SHADELAB_TERM_ALL;    // SHADELAB_TERM_* bits
     bool write_ids = false;                // a second colour attachment, R32G32_UINT (object + 1, primitive)
     VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;  // kColorFormat or kColorFormat8
+    BakedScene baked;                      // nothing baked by default
 };
 
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // linear float: NaN stays visible

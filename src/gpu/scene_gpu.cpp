@@ -74,6 +74,34 @@ DrawData draw_data(const PreparedObject& o, uint32_t index) {
     return d;
 }
 
+BakedScene bake_scene(const PreparedScene& scene) {
+    BakedScene b;
+    auto put = [&b](int id, const glm::vec4& v, int n) {
+        for (int k = 0; k < n; ++k) b.values[size_t(id - SHADELAB_SPEC_EYE + k)] = v[k];
+    };
+    const FrameData f = frame_data(scene.scene, 1.0);  // the aspect only changes view_proj, not baked
+    b.parts = SHADELAB_BAKED_FRAME;
+    put(SHADELAB_SPEC_EYE, f.eye, 3);
+    for (int i = 0; i < SHADELAB_MAX_LIGHTS; ++i) {
+        const int id = SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE * i;
+        put(id, f.lights[i].position, 4);
+        put(id + 4, f.lights[i].ambient, 3);
+        put(id + 7, f.lights[i].diffuse, 3);
+        put(id + 10, f.lights[i].specular, 3);
+    }
+    if (scene.objects.empty()) return b;
+    const DrawData first = draw_data(scene.objects.front(), 0);
+    for (const PreparedObject& o : scene.objects) {
+        const DrawData d = draw_data(o, 0);
+        if (d.ambient != first.ambient || d.diffuse != first.diffuse || d.specular != first.specular) return b;
+    }
+    b.parts |= SHADELAB_BAKED_MATERIAL;
+    put(SHADELAB_SPEC_MATERIAL, first.ambient, 3);
+    put(SHADELAB_SPEC_MATERIAL + 3, first.diffuse, 3);
+    put(SHADELAB_SPEC_MATERIAL + 6, first.specular, 4);
+    return b;
+}
+
 FlatMesh flat_mesh(const Mesh& mesh) {
     const size_t triangles = mesh.indices.size() / 3;
     FlatMesh f;

@@ -65,6 +65,10 @@ FrameData frame_data(const Scene& scene, double aspect);
 ObjectData object_data(const PreparedObject& object);
 DrawData draw_data(const PreparedObject& object, uint32_t index);
 
+// The scene's eye and lights, and its material if every object has the same one, for a pipeline to
+// bake (PipelineKey::baked): the same floats frame_data and draw_data write to the buffers.
+BakedScene bake_scene(const PreparedScene& scene);
+
 // The flat variant's mesh: vertices {position, face normal, centroid}, and triangles in the mesh's order,
 // each rotated (keeping its winding) so that its first index, the provoking vertex whose flat outputs
 // the rasteriser keeps, is a vertex of its own that carries its face normal and centroid. The other two

@@ -8,6 +8,15 @@
 #include "util/error.h"
 
 namespace shadelab {
+namespace {
+
+VkPipeline build_renderer_pipeline(const Renderer& r) {
+    const RenderOptions& o = r.options;
+    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, r.baked};
+    return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
+}
+
+} // namespace
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
     const uint32_t limit = ctx.properties.limits.maxImageDimension2D;
@@ -25,8 +34,8 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     r.options = options;
     try {
         r.layout = create_pipeline_layout(ctx);
-        PipelineKey key{options.shading, int(r.scene.scene.lights.size()), options.terms, options.write_ids, options.color_format};
-        r.pipeline = create_pipeline(ctx, r.layout, key, ShaderCode{options.vert_spirv, options.frag_spirv});
+        if (options.bake_scene) r.baked = bake_scene(r.scene);
+        r.pipeline = build_renderer_pipeline(r);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
         r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
@@ -75,6 +84,19 @@ void update_uniforms(Renderer& r) {
         r.gpu.meshes[i].draw = draw_data(r.scene.objects[i], uint32_t(i));
     }
     if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
+    if (!r.options.bake_scene) return;
+    const BakedScene baked = bake_scene(r.scene);
+    if (baked == r.baked) return;
+    const BakedScene old = r.baked;
+    r.baked = baked;
+    try {
+        VkPipeline pipeline = build_renderer_pipeline(r);
+        vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
+        r.pipeline = pipeline;
+    } catch (...) {
+        r.baked = old;
+        throw;
+    }
 }
 
 FrameTimes render_frames(Renderer& r, int frames) {

@@ -17,6 +17,11 @@ struct RenderOptions {
     // Back faces dropped on the CPU before each frame (mesh/back_faces.h), not after lavapipe has
     // shaded their vertices; off leaves culling to the rasteriser alone. The picture is the same.
     bool cull_on_cpu = true;
+    // The eye, the lights and a material every object shares compiled into the pipeline as
+    // specialisation constants (scene.glsl says why): for pictures whose inputs stay put. update_uniforms
+    // then builds a new pipeline when they change, so the viewer, whose inputs change every frame,
+    // turns it off. The picture is the same.
+    bool bake_scene = true;
     // kColorFormat (float; NaN and values above 1 stay visible to the metrics) or kColorFormat8 (what a
     // displayed frame needs: `bench` measures it by default). read_back gives floats either way.
     VkFormat color_format = kColorFormat;
@@ -30,6 +35,7 @@ struct Renderer {
     RenderOptions options;
     PipelineLayout layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    BakedScene baked;  // what `pipeline` was built with
     GpuScene gpu;
     RenderTarget target;
     FrameQueries queries;
@@ -57,7 +63,8 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
 void destroy_renderer(Renderer& renderer);
 
 // Writes renderer.scene's camera, lights and materials to the GPU again, after they changed
-// (aspect from the options' size). Meshes, the light count and the variant stay as they are.
+// (aspect from the options' size), and builds a new pipeline if they were baked into the old one.
+// Meshes, the light count and the variant stay as they are. Only while no frame is in flight.
 void update_uniforms(Renderer& renderer);
 
 // Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one. Each frame's
