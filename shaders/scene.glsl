@@ -39,8 +39,9 @@ struct Material {
 // The object being drawn and its material, pushed before each draw (mirrors DrawData in
 // src/gpu/scene_gpu.h). Push constants, because they are uniform over the draw: the index needs no
 // flat varying, which lavapipe's triangle setup and binning pay for on every triangle, and the
-// material no storage-buffer read per pixel, which lavapipe gathers lane by lane (Phong's full-screen
-// quad at 800x600: 7.5 ms reading it from the objects buffer, 5.8 ms from push constants).
+// material no storage-buffer read per pixel (Phong's full-screen quad at 800x600: 7.5 ms reading it
+// from the objects buffer, 5.8 ms from push constants). A fragment shader still gathers push constants
+// lane by lane, which is why the material is baked where it can be (below).
 layout(push_constant) uniform DrawData {
     Material material;
     uint object;
