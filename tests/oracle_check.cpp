@@ -17,6 +17,14 @@ Scene scene_from(const std::string& json) {
     return parse_scene(json, "test.json", test::data_dir());
 }
 
+Readback render(const PreparedScene& scene, const RenderOptions& options) {
+    Renderer r = create_renderer(test::gpu(), scene, options);
+    render_frames(r, 1);
+    Readback out = read_back(r);
+    destroy_renderer(r);
+    return out;
+}
+
 Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int w, int h, VkFormat color_format) {
     RenderOptions options;
     options.width = uint32_t(w);
@@ -25,11 +33,7 @@ Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int
     options.terms = terms;
     options.write_ids = true;
     options.color_format = color_format;
-    Renderer r = create_renderer(test::gpu(), scene, options);
-    render_frames(r, 1);
-    Readback out = read_back(r);
-    destroy_renderer(r);
-    return out;
+    return render(scene, options);
 }
 
 ImageF heat_map(const ImageF& a, const ImageF& b) {

@@ -26,6 +26,8 @@ inline constexpr double kEdgeMarginPx = 1.0 / 64.0;
 // A scene from JSON text; relative mesh paths resolve against tests/data.
 Scene scene_from(const std::string& json);
 
+// One frame with `options`, read back.
+Readback render(const PreparedScene& scene, const RenderOptions& options);
 // One frame at w x h with the ID attachment, read back.
 Readback render(const PreparedScene& scene, Shading shading, uint32_t terms = SHADELAB_TERM_ALL, int w = kWidth,
                 int h = kHeight, VkFormat color_format = kColorFormat);

@@ -208,11 +208,7 @@ TEST_F(GpuTest, BakingTheSceneChangesTheCodeNotThePicture) {
         options.shading = s;
         options.write_ids = true;
         options.bake_scene = bake;
-        Renderer r = create_renderer(test::gpu(), scene, options);
-        render_frames(r, 1);
-        Readback back = read_back(r);
-        destroy_renderer(r);
-        return back;
+        return render(scene, options);
     };
     std::vector<std::pair<std::string, PreparedScene>> scenes;
     for (const OracleCase& c : kOracleScenes) scenes.emplace_back(c.name, prepare_scene(scene_from(c.json)));
@@ -308,10 +304,7 @@ TEST_F(GpuTest, BakedRendererFollowsAMovedLight) {
     destroy_renderer(r);
 
     scene.scene.lights[0].position = glm::dvec3(-2, 1, 2);
-    Renderer fresh = create_renderer(test::gpu(), scene, options);
-    render_frames(fresh, 1);
-    const Readback want = read_back(fresh);
-    destroy_renderer(fresh);
+    const Readback want = render(scene, options);
     EXPECT_NE(before.color.pixels, after.color.pixels);
     EXPECT_EQ(after.color.pixels, want.color.pixels);
 }
