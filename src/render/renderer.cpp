@@ -10,9 +10,9 @@
 namespace shadelab {
 namespace {
 
-VkPipeline build_renderer_pipeline(const Renderer& r) {
+VkPipeline build_renderer_pipeline(const Renderer& r, const BakedScene& baked) {
     const RenderOptions& o = r.options;
-    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, r.baked};
+    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, baked};
     return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
 }
 
@@ -35,7 +35,7 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     try {
         r.layout = create_pipeline_layout(ctx);
         if (options.bake_scene) r.baked = bake_scene(r.scene);
-        r.pipeline = build_renderer_pipeline(r);
+        r.pipeline = build_renderer_pipeline(r, r.baked);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
         r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
@@ -87,16 +87,10 @@ void update_uniforms(Renderer& r) {
     if (!r.options.bake_scene) return;
     const BakedScene baked = bake_scene(r.scene);
     if (baked == r.baked) return;
-    const BakedScene old = r.baked;
+    VkPipeline pipeline = build_renderer_pipeline(r, baked);  // the old one stays if this throws
+    vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
+    r.pipeline = pipeline;
     r.baked = baked;
-    try {
-        VkPipeline pipeline = build_renderer_pipeline(r);
-        vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
-        r.pipeline = pipeline;
-    } catch (...) {
-        r.baked = old;
-        throw;
-    }
 }
 
 FrameTimes render_frames(Renderer& r, int frames) {
