@@ -14,9 +14,27 @@ vec3 safe_normalize(vec3 v) {
     return len2 > 0.0 ? v * inversesqrt(len2) : vec3(0.0);
 }
 
-// max(x, 0)^n. GLSL's pow is undefined for x < 0 and for 0^0, so x <= 0 gives 0 without calling it.
+// max(x, 0)^n. GLSL's pow is undefined for x < 0 and for 0^0, so x <= 0 (and NaN) gives 0 without it.
+// A whole n up to 1024, the usual shininess, is raised by repeated squaring. lavapipe computes pow
+// as exp2(n * log2(x)), a division and two polynomials that were a third of a baked Phong pixel;
+// with n baked into the pipeline (object_material()) the loop below folds to log2(n) + popcount(n)
+// multiplications. Read from the push constants (the viewer), both sides of the branch run, which
+// adds 6% to that shader's instructions. Both compute the same products, so a baked and a reading
+// pipeline still draw the same bytes. The oracle's std::pow is the exact value these approximate
+// (to n float roundings, under 1e-4 at n = 1024).
 float specular_power(float x, float n) {
-    return x > 0.0 ? pow(x, n) : 0.0;
+    if (!(x > 0.0)) return 0.0;
+    if (n == floor(n) && n >= 1.0 && n <= 1024.0) {
+        uint k = uint(n);
+        float power = 1.0;
+        float square = x;  // x^(2^bit)
+        for (int bit = 0; bit < 11; ++bit) {
+            if ((k & (1u << bit)) != 0u) power *= square;
+            square *= square;
+        }
+        return power;
+    }
+    return pow(x, n);
 }
 
 // L: the unit vector from P to the light. Point: normalize(position - P); directional: -normalize(direction).

@@ -24,6 +24,8 @@ glm::dvec3 safe_normalize(const glm::dvec3& v) {
     return len2 > 0.0 ? v / std::sqrt(len2) : glm::dvec3(0.0);
 }
 
+// The shader raises a whole n by repeated squaring (shaders/lighting.glsl); std::pow here is the
+// value that approximates, independently of how it is computed.
 double specular_power(double x, double n) {
     return x > 0.0 ? std::pow(x, n) : 0.0;
 }
