@@ -39,6 +39,10 @@ cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
 set_tests_properties(cli.bench_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+# Every group that draws the bunny checks its file before measuring anything.
+cli_test(bench_missing_bunny 2 "no_such_bunny.obj: cannot read file (install glmark2-data, or pass --bunny)"
+         bench --groups bake-off --bunny ${SCENES}/no_such_bunny.obj --out ${OUT}/bench-bad)
+cli_test(bench_unknown_group 2 "--groups teapot: unknown group" bench --groups teapot --out ${OUT}/bench-bad)
 # tools/cold_start.py: one run of each, the three medians printed; never a speed.
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli

@@ -69,18 +69,22 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
         if (std::find(kBenchGroups.begin(), kBenchGroups.end(), g) == kBenchGroups.end())
             throw InputError("--groups " + g + ": unknown group (" + join(kBenchGroups, ", ") + ")");
     auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
-    if ((wants("bunny") || wants("meshopt-off") || wants("cull-off") || wants("bake-off")) && !std::filesystem::exists(plan.bunny))
-        throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
+    // A group that draws the bunny needs its file, checked before anything is measured.
+    auto wants_bunny = [&](const char* g) {
+        if (wants(g) && !std::filesystem::exists(plan.bunny))
+            throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
+        return wants(g);
+    };
 
     std::vector<BenchScene> out;
     const std::string bunny = plan.bunny;
-    if (wants("bunny"))
+    if (wants_bunny("bunny"))
         out.push_back({"bunny", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings});
-    if (wants("meshopt-off"))
+    if (wants_bunny("meshopt-off"))
         out.push_back({"meshopt-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny, PrepareOptions{false}); }, plan.shadings});
-    if (wants("cull-off"))
+    if (wants_bunny("cull-off"))
         out.push_back({"cull-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, false});
-    if (wants("bake-off")) {
+    if (wants_bunny("bake-off")) {
         out.push_back({"bake-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, true, false});
         out.push_back({"bake-off", "fullscreen-quad", 800, 600, [] { return prepare_scene(fullscreen_scene()); }, plan.shadings,
                        true, false});
