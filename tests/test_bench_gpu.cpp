@@ -27,9 +27,13 @@ TEST_F(GpuTest, BenchCountsTheCpuTimeOfEveryThread) {
     EXPECT_GT(r.cpu_cores, 0.0);
     EXPECT_LE(r.cpu_cores, double(std::thread::hardware_concurrency()) + 0.05);
 
-    // Thread by thread (the kernel's schedstat) the same time adds up as the process total does
-    // (getrusage): two counts of one thing through two interfaces. Threads below 0.005 ms a frame are
-    // left out, so the sum may fall a little short, never over.
+    // Thread by thread (the kernel's schedstat; the calling thread's own CPU clock) the same time adds
+    // up as the process total does (getrusage), which bench reads outside the threads' samples: two
+    // counts of one thing through two interfaces. Threads below 0.005 ms a frame are left out, so the
+    // sum may fall a little short. It can only come out over where a lavapipe thread was still running
+    // at a sample, when its schedstat is up to a tick behind. (With the process read inside the
+    // samples and the caller's schedstat, it came out 0.7-1.3% over in 25 runs, and once 3% over
+    // under ASan; as it is, 0.6-1.4% short in 25 runs, and 1.0-2.9% short in 12 under ASan.)
     double sum = 0;
     bool main_seen = false, rasterised = false;
     for (const ThreadUse& t : r.threads) {

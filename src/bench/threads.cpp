@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include <time.h>
 #include <unistd.h>
 
 namespace shadelab {
 
 std::vector<ThreadSample> sample_threads() {
     std::vector<ThreadSample> out;
+    const int caller = int(gettid());
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task", ec)) {
         ThreadSample s;
@@ -26,6 +28,12 @@ std::vector<ThreadSample> sample_threads() {
         if (!(stat >> run >> wait)) continue;  // exited meanwhile, or no schedstat in this kernel
         s.run_ms = double(run) * 1e-6;
         s.wait_ms = double(wait) * 1e-6;
+        // A running thread's schedstat is only as fresh as its last tick or switch, up to a tick
+        // behind, and the caller is running. Its own CPU clock is exact (it is what getrusage counts).
+        if (s.tid == caller) {
+            timespec now{};
+            if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now) == 0) s.run_ms = double(now.tv_sec) * 1e3 + double(now.tv_nsec) * 1e-6;
+        }
         out.push_back(std::move(s));
     }
     return out;
