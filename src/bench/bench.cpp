@@ -71,9 +71,10 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
     auto wants = [&](const char* g) { return std::find(plan.groups.begin(), plan.groups.end(), g) != plan.groups.end(); };
     // A group that draws the bunny needs its file, checked before anything is measured.
     auto wants_bunny = [&](const char* g) {
-        if (wants(g) && !std::filesystem::exists(plan.bunny))
+        if (!wants(g)) return false;
+        if (!std::filesystem::exists(plan.bunny))
             throw InputError(plan.bunny + ": cannot read file (install glmark2-data, or pass --bunny)");
-        return wants(g);
+        return true;
     };
 
     std::vector<BenchScene> out;
