@@ -28,7 +28,7 @@ float specular_power(float x, float n) {
         uint k = uint(n);
         float power = 1.0;
         float square = x;  // x^(2^bit)
-        for (int bit = 0; bit < 11; ++bit) {
+        for (int bit = 0; bit < 11; ++bit) {  // bits 0 to 10: up to 1024 = 2^10, the bound above
             if ((k & (1u << bit)) != 0u) power *= square;
             square *= square;
         }
