@@ -18,23 +18,21 @@ vec3 safe_normalize(vec3 v) {
 // A whole n up to 1024, the usual shininess, is raised by repeated squaring. lavapipe computes pow
 // as exp2(n * log2(x)), a division and two polynomials that were a third of a baked Phong pixel;
 // with n baked into the pipeline (object_material()) the loop below folds to log2(n) + popcount(n)
-// multiplications. Read from the push constants (the viewer), both sides of the branch run, which
-// adds 6% to that shader's instructions. Both compute the same products, so a baked and a reading
-// pipeline still draw the same bytes. The oracle's std::pow is the exact value these approximate
-// (to n float roundings, under 1e-4 at n = 1024).
+// multiplications. Which of the two a pipeline compiles, and how many bits the loop has, is the
+// scene's (SHININESS_BITS), so a baked and a reading pipeline compute the same products and draw the
+// same bytes. The oracle's std::pow is the exact value these approximate (to n float roundings,
+// under 1e-4 at n = 1024).
 float specular_power(float x, float n) {
     if (!(x > 0.0)) return 0.0;
-    if (n == floor(n) && n >= 1.0 && n <= 1024.0) {
-        uint k = uint(n);
-        float power = 1.0;
-        float square = x;  // x^(2^bit)
-        for (int bit = 0; bit < 11; ++bit) {  // bits 0 to 10: up to 1024 = 2^10, the bound above
-            if ((k & (1u << bit)) != 0u) power *= square;
-            square *= square;
-        }
-        return power;
+    if (SHININESS_BITS == 0) return pow(x, n);
+    uint k = uint(n);
+    float power = 1.0;
+    float square = x;  // x^(2^bit)
+    for (int bit = 0; bit < SHININESS_BITS; ++bit) {  // at most 11 bits: up to 1024 = 2^10
+        power *= (k & (1u << bit)) != 0u ? square : 1.0;  // a select: an if would push a mask per bit
+        square *= square;
     }
-    return pow(x, n);
+    return power;
 }
 
 // L: the unit vector from P to the light. Point: normalize(position - P); directional: -normalize(direction).

@@ -7,6 +7,11 @@
 layout(constant_id = SHADELAB_SPEC_LIGHT_COUNT) const int LIGHT_COUNT = 1;
 layout(constant_id = SHADELAB_SPEC_TERMS) const int TERMS = SHADELAB_TERM_ALL;
 layout(constant_id = SHADELAB_SPEC_BLINN) const bool BLINN = false;
+// 1 to 11 where every object's shininess is a whole number from 1 to 1024: the bits of the largest, so
+// that specular_power squares that many times and never calls pow; 0 otherwise, and it calls pow
+// alone. A test on n in the shader would not do: llvmpipe runs both sides of a branch it cannot prove
+// uniform, and an n read from the push constants is not.
+layout(constant_id = SHADELAB_SPEC_SHININESS_BITS) const int SHININESS_BITS = 0;
 
 struct LightData {
     vec4 position;  // w = 1: a point light at xyz; w = 0: a directional light, xyz = -direction

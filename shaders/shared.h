@@ -22,6 +22,9 @@
 #define SHADELAB_SPEC_LIGHTS 17       // per light: position xyzw, la rgb, ld rgb, ls rgb
 #define SHADELAB_SPEC_LIGHT_STRIDE 13
 #define SHADELAB_SPEC_END (SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE * SHADELAB_MAX_LIGHTS)
+// Baked or not: how many bits specular_power's squaring needs for the scene's shininesses (0: pow).
+#define SHADELAB_SPEC_SHININESS_BITS SHADELAB_SPEC_END
+#define SHADELAB_SPEC_COUNT (SHADELAB_SPEC_SHININESS_BITS + 1)
 #define SHADELAB_BAKED_FRAME 1        // the eye and the lights
 #define SHADELAB_BAKED_MATERIAL 2     // the one material every object has
 

@@ -311,6 +311,58 @@ TEST_F(GpuTest, BakedRendererFollowsAMovedLight) {
     EXPECT_EQ(after.color.pixels, want.color.pixels);
 }
 
+// A reading renderer (the viewer's) is specialised to how specular_power raises the scene's
+// shininesses: by squaring as many bits as the largest has, or by pow where one is not whole. Each
+// edit below must rebuild its pipeline in update_uniforms, or it would draw x^2 for n = 2.5 (the
+// squaring of uint(n)) and x^(5 & 3) for n = 5 (two bits for three). Each frame after an edit is the
+// one a renderer made for that shininess draws, and not the one before.
+TEST_F(GpuTest, AnEditedShininessRebuildsHowItIsRaised) {
+    PreparedScene scene = prepare_scene(scene_from(R"({"objects": [{"material": {"shininess": 2}}]})"));
+    for (Shading s : kAllShadings) {
+        SCOPED_TRACE(to_string(s));
+        RenderOptions options;
+        options.width = kWidth;
+        options.height = kHeight;
+        options.shading = s;
+        options.bake_scene = false;
+        Renderer r = create_renderer(test::gpu(), scene, options);
+        EXPECT_EQ(r.baked.shininess_bits, 2);
+        render_frames(r, 1);
+        std::vector<glm::vec4> last = read_back(r).color.pixels;
+        for (auto [n, bits] : {std::pair{2.5, 0}, std::pair{5.0, 3}}) {
+            SCOPED_TRACE(n);
+            r.scene.objects[0].material.shininess = n;
+            update_uniforms(r);
+            EXPECT_EQ(r.baked.shininess_bits, bits);
+            render_frames(r, 1);
+            const std::vector<glm::vec4> now = read_back(r).color.pixels;
+            PreparedScene edited = scene;
+            edited.objects[0].material.shininess = n;
+            EXPECT_NE(now, last);
+            EXPECT_EQ(now, render(edited, options).color.pixels);
+            last = now;
+        }
+        destroy_renderer(r);
+    }
+}
+
+TEST(ShininessBits, TheLargestWholeShininessOrNoneWhereOneIsNotWhole) {
+    auto bits = [](const std::string& objects) {
+        return shininess_bits(prepare_scene(scene_from("{\"objects\": [" + objects + "]}")));
+    };
+    auto n = [](const std::string& v) { return "{\"material\": {\"shininess\": " + v + "}}"; };
+    EXPECT_EQ(bits(n("1")), 1);
+    EXPECT_EQ(bits(n("50") + "," + n("33")), 6);
+    EXPECT_EQ(bits(n("64")), 7);
+    EXPECT_EQ(bits(n("1023")), 10);
+    EXPECT_EQ(bits(n("1024")), 11);
+    EXPECT_EQ(bits(n("1025")), 0);
+    EXPECT_EQ(bits(n("0.5")), 0);
+    EXPECT_EQ(bits(n("37.5")), 0);
+    EXPECT_EQ(bits(n("50") + "," + n("2.5")), 0);
+    EXPECT_EQ(bits(""), 0);
+}
+
 // The 8-bit target (what `bench` measures by default) holds the float target's picture, converted as
 // Vulkan converts float to UNORM: each byte is one of the two integers nearest 255 * clamp(value).
 TEST_F(GpuTest, EightBitTargetHoldsTheFloatPictureRounded) {

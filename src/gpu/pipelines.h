@@ -27,9 +27,12 @@ void destroy_pipeline_layout(const Context& ctx, PipelineLayout& layout);
 // The scene's inputs compiled into a pipeline as specialisation constants (scene.glsl): `parts` says
 // which (SHADELAB_BAKED_* bits; 0 reads them all from the buffers), and values[id - SHADELAB_SPEC_EYE]
 // is the float of constant ID id (shared.h gives the layout). bake_scene in gpu/scene_gpu.h fills it.
+// shininess_bits is compiled in baked or not (gpu/scene_gpu.h): which of specular_power's two ways a
+// pipeline has, and how long its loop is.
 struct BakedScene {
     int32_t parts = 0;
     std::array<float, SHADELAB_SPEC_END - SHADELAB_SPEC_EYE> values{};
+    int32_t shininess_bits = 0;
     bool operator==(const BakedScene&) const = default;
 };
 

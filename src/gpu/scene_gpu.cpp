@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cmath>
 #include <numeric>
 
 #include "mesh/normals.h"
@@ -100,6 +102,16 @@ BakedScene bake_scene(const PreparedScene& scene) {
     put(SHADELAB_SPEC_MATERIAL + 3, first.diffuse, 3);
     put(SHADELAB_SPEC_MATERIAL + 6, first.specular, 4);
     return b;
+}
+
+int shininess_bits(const PreparedScene& scene) {
+    uint32_t largest = 0;
+    for (const PreparedObject& o : scene.objects) {
+        const float n = draw_data(o, 0).specular.w;
+        if (!(n == std::floor(n) && n >= 1.0f && n <= 1024.0f)) return 0;
+        largest = std::max(largest, uint32_t(n));
+    }
+    return int(std::bit_width(largest));
 }
 
 FlatMesh flat_mesh(const Mesh& mesh) {

@@ -16,6 +16,14 @@ VkPipeline build_renderer_pipeline(const Renderer& r, const BakedScene& baked) {
     return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
 }
 
+// What a pipeline for the scene as it stands is specialised to: its eye, lights and material where
+// they are baked, and in any case how specular_power raises its shininesses.
+BakedScene specialisation(const Renderer& r) {
+    BakedScene b = r.options.bake_scene ? bake_scene(r.scene) : BakedScene{};
+    b.shininess_bits = shininess_bits(r.scene);
+    return b;
+}
+
 } // namespace
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
@@ -34,7 +42,7 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     r.options = options;
     try {
         r.layout = create_pipeline_layout(ctx);
-        if (options.bake_scene) r.baked = bake_scene(r.scene);
+        r.baked = specialisation(r);
         r.pipeline = build_renderer_pipeline(r, r.baked);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
@@ -84,8 +92,9 @@ void update_uniforms(Renderer& r) {
         r.gpu.meshes[i].draw = draw_data(r.scene.objects[i], uint32_t(i));
     }
     if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
-    if (!r.options.bake_scene) return;
-    const BakedScene baked = bake_scene(r.scene);
+    // A change the pipeline was specialised to (a baked light moved, a shininess edited in the viewer
+    // stopped being whole or needs another bit) needs a new one.
+    const BakedScene baked = specialisation(r);
     if (baked == r.baked) return;
     VkPipeline pipeline = build_renderer_pipeline(r, baked);  // the old one stays if this throws
     vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
