@@ -25,11 +25,18 @@ Readback render(const PreparedScene& scene, const RenderOptions& options) {
     return out;
 }
 
-Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int w, int h, VkFormat color_format) {
+RenderOptions options_for(Shading shading) {
     RenderOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.shading = shading;
+    return options;
+}
+
+Readback render(const PreparedScene& scene, Shading shading, uint32_t terms, int w, int h, VkFormat color_format) {
+    RenderOptions options = options_for(shading);
     options.width = uint32_t(w);
     options.height = uint32_t(h);
-    options.shading = shading;
     options.terms = terms;
     options.write_ids = true;
     options.color_format = color_format;

@@ -26,6 +26,8 @@ inline constexpr double kEdgeMarginPx = 1.0 / 64.0;
 // A scene from JSON text; relative mesh paths resolve against tests/data.
 Scene scene_from(const std::string& json);
 
+// Options for one variant at kWidth x kHeight, the rest as RenderOptions has it.
+RenderOptions options_for(Shading shading);
 // One frame with `options`, read back.
 Readback render(const PreparedScene& scene, const RenderOptions& options);
 // One frame at w x h with the ID attachment, read back.

@@ -24,6 +24,7 @@ using test::GpuTest;
 using test::kHeight;
 using test::kTolerance;
 using test::kWidth;
+using test::options_for;
 using test::render;
 using test::scene_from;
 using test::expect_matches_oracle;
@@ -169,10 +170,7 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
         FrameTimes counts;
     };
     auto draw = [](const PreparedScene& scene, Shading s, bool cull) {
-        RenderOptions options;
-        options.width = kWidth;
-        options.height = kHeight;
-        options.shading = s;
+        RenderOptions options = options_for(s);
         options.write_ids = true;
         options.cull_on_cpu = cull;
         Renderer r = create_renderer(test::gpu(), scene, options);
@@ -204,10 +202,7 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
 // eight lights in different colours, gives the same bytes in each variant baked and read from the buffers.
 TEST_F(GpuTest, BakingTheSceneChangesTheCodeNotThePicture) {
     auto draw = [](const PreparedScene& scene, Shading s, bool bake) {
-        RenderOptions options;
-        options.width = kWidth;
-        options.height = kHeight;
-        options.shading = s;
+        RenderOptions options = options_for(s);
         options.write_ids = true;
         options.bake_scene = bake;
         return render(scene, options);
@@ -268,10 +263,7 @@ TEST_F(GpuTest, ABakedPipelineReadsNoLightingFromTheBuffers) {
     for (Shading s : kAllShadings) {
         for (bool bake : {true, false}) {
             SCOPED_TRACE(std::string(to_string(s)) + (bake ? " baked" : " read"));
-            RenderOptions options;
-            options.width = kWidth;
-            options.height = kHeight;
-            options.shading = s;
+            RenderOptions options = options_for(s);
             options.bake_scene = bake;
             Renderer r = create_renderer(test::gpu(), scene, options);
             render_frames(r, 1);
@@ -293,9 +285,7 @@ TEST_F(GpuTest, ABakedPipelineReadsNoLightingFromTheBuffers) {
 // one a renderer made for the moved light draws, and not the old one.
 TEST_F(GpuTest, BakedRendererFollowsAMovedLight) {
     PreparedScene scene = prepare_scene(scene_from(R"({"lights": [{"position": [2, 2, 2]}]})"));
-    RenderOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
+    RenderOptions options = options_for(Shading::Phong);
     Renderer r = create_renderer(test::gpu(), scene, options);
     render_frames(r, 1);
     const Readback before = read_back(r);
@@ -320,10 +310,7 @@ TEST_F(GpuTest, AnEditedShininessRebuildsHowItIsRaised) {
     PreparedScene scene = prepare_scene(scene_from(R"({"objects": [{"material": {"shininess": 2}}]})"));
     for (Shading s : kAllShadings) {
         SCOPED_TRACE(to_string(s));
-        RenderOptions options;
-        options.width = kWidth;
-        options.height = kHeight;
-        options.shading = s;
+        RenderOptions options = options_for(s);
         options.bake_scene = false;
         Renderer r = create_renderer(test::gpu(), scene, options);
         EXPECT_EQ(r.baked.shininess_bits, 2);

@@ -175,10 +175,7 @@ TEST_F(GpuTest, NaiveNormalMatrixSkewsTheEllipsoid) {
 
     const PreparedScene scene = prepare_scene(scene_from(R"({"camera": {"eye": [0, 0, 5]},
         "objects": [{"mesh": {"primitive": "sphere", "segments": 64, "rings": 32}, "scale": [2, 1, 0.5], "rotate": [30, 40, 10]}]})"));
-    RenderOptions options;
-    options.width = test::kWidth;
-    options.height = test::kHeight;
-    options.shading = Shading::Phong;
+    RenderOptions options = test::options_for(Shading::Phong);
     options.write_ids = true;
     options.vert_spirv = naive.spirv;
     Renderer r = create_renderer(test::gpu(), scene, options);
