@@ -232,11 +232,11 @@ TEST_F(GpuTest, BakingTheSceneChangesTheCodeNotThePicture) {
 // What is baked: the eye and every light always, the material only when every object has the same one,
 // each float where shared.h puts its constant ID.
 TEST(BakeScene, PutsEachValueAtItsConstantId) {
-    auto at = [](const BakedScene& b, int id) { return b.values[size_t(id - SHADELAB_SPEC_EYE)]; };
+    auto at = [](const SceneConstants& b, int id) { return b.values[size_t(id - SHADELAB_SPEC_EYE)]; };
     const PreparedScene one = prepare_scene(scene_from(R"({"camera": {"eye": [0.5, 1.5, 4]},
         "lights": [{"position": [1, 2, 3], "diffuse": [0.7, 0.6, 0.5]}, {"type": "directional", "direction": [0, 0, -2],
         "specular": [0.25, 0.5, 0.75]}], "objects": [{"material": {"ambient": [0.1, 0.2, 0.3], "shininess": 40}}]})"));
-    const BakedScene b = bake_scene(one);
+    const SceneConstants b = bake_scene(one);
     EXPECT_EQ(b.parts, SHADELAB_BAKED_FRAME | SHADELAB_BAKED_MATERIAL);
     EXPECT_EQ(at(b, SHADELAB_SPEC_EYE + 1), 1.5f);
     const int l0 = SHADELAB_SPEC_LIGHTS, l1 = SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE;
@@ -313,14 +313,14 @@ TEST_F(GpuTest, AnEditedShininessRebuildsHowItIsRaised) {
         RenderOptions options = options_for(s);
         options.bake_scene = false;
         Renderer r = create_renderer(test::gpu(), scene, options);
-        EXPECT_EQ(r.baked.shininess_bits, 2);
+        EXPECT_EQ(r.constants.shininess_bits, 2);
         render_frames(r, 1);
         std::vector<glm::vec4> last = read_back(r).color.pixels;
         for (auto [n, bits] : {std::pair{2.5, 0}, std::pair{5.0, 3}}) {
             SCOPED_TRACE(n);
             r.scene.objects[0].material.shininess = n;
             update_uniforms(r);
-            EXPECT_EQ(r.baked.shininess_bits, bits);
+            EXPECT_EQ(r.constants.shininess_bits, bits);
             render_frames(r, 1);
             const std::vector<glm::vec4> now = read_back(r).color.pixels;
             PreparedScene edited = scene;

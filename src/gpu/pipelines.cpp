@@ -88,7 +88,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
         std::array<float, SHADELAB_SPEC_END - SHADELAB_SPEC_EYE> values;
         int32_t shininess_bits;
     } spec{key.light_count, int32_t(key.terms), key.shading == Shading::BlinnPhong ? VK_TRUE : VK_FALSE,
-           key.baked.parts, key.baked.values, key.baked.shininess_bits};
+           key.scene.parts, key.scene.values, key.scene.shininess_bits};
     std::array<VkSpecializationMapEntry, SHADELAB_SPEC_COUNT> entries{};
     entries[0] = {SHADELAB_SPEC_LIGHT_COUNT, offsetof(Spec, light_count), sizeof(int32_t)};
     entries[1] = {SHADELAB_SPEC_TERMS, offsetof(Spec, terms), sizeof(int32_t)};

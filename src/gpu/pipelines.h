@@ -24,16 +24,16 @@ struct PipelineLayout {
 PipelineLayout create_pipeline_layout(const Context& ctx);
 void destroy_pipeline_layout(const Context& ctx, PipelineLayout& layout);
 
-// The scene's inputs compiled into a pipeline as specialisation constants (scene.glsl): `parts` says
-// which (SHADELAB_BAKED_* bits; 0 reads them all from the buffers), and values[id - SHADELAB_SPEC_EYE]
-// is the float of constant ID id (shared.h gives the layout). bake_scene in gpu/scene_gpu.h fills it.
-// shininess_bits is compiled in baked or not (gpu/scene_gpu.h): which of specular_power's two ways a
-// pipeline has, and how long its loop is.
-struct BakedScene {
+// What of the scene a pipeline compiles in as specialisation constants (scene.glsl). The baked inputs:
+// `parts` says which (SHADELAB_BAKED_* bits; 0 reads them all from the buffers), and
+// values[id - SHADELAB_SPEC_EYE] is the float of constant ID id (shared.h gives the layout); bake_scene
+// in gpu/scene_gpu.h fills them. And, baked or not, shininess_bits (gpu/scene_gpu.h): which of
+// specular_power's two ways the pipeline has, and how long its loop is.
+struct SceneConstants {
     int32_t parts = 0;
     std::array<float, SHADELAB_SPEC_END - SHADELAB_SPEC_EYE> values{};
     int32_t shininess_bits = 0;
-    bool operator==(const BakedScene&) const = default;
+    bool operator==(const SceneConstants&) const = default;
 };
 
 struct PipelineKey {
@@ -42,7 +42,7 @@ struct PipelineKey {
     uint32_t terms = SHADELAB_TERM_ALL;    // SHADELAB_TERM_* bits
     bool write_ids = false;                // a second colour attachment, R32G32_UINT (object + 1, primitive)
     VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;  // kColorFormat or kColorFormat8
-    BakedScene baked;                      // nothing baked by default
+    SceneConstants scene;                  // nothing baked by default
 };
 
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // linear float: NaN stays visible

@@ -76,8 +76,8 @@ DrawData draw_data(const PreparedObject& o, uint32_t index) {
     return d;
 }
 
-BakedScene bake_scene(const PreparedScene& scene) {
-    BakedScene b;
+SceneConstants bake_scene(const PreparedScene& scene) {
+    SceneConstants b;
     auto put = [&b](int id, const glm::vec4& v, int n) {
         for (int k = 0; k < n; ++k) b.values[size_t(id - SHADELAB_SPEC_EYE + k)] = v[k];
     };

@@ -66,12 +66,12 @@ ObjectData object_data(const PreparedObject& object);
 DrawData draw_data(const PreparedObject& object, uint32_t index);
 
 // The scene's eye and lights, and its material if every object has the same one, for a pipeline to
-// bake (PipelineKey::baked): the same floats frame_data and draw_data write to the buffers.
-BakedScene bake_scene(const PreparedScene& scene);
+// bake (PipelineKey::scene): the same floats frame_data and draw_data write to the buffers.
+SceneConstants bake_scene(const PreparedScene& scene);
 
 // Where every object's shininess, as the float the shaders get, is a whole number from 1 to 1024, which
 // specular_power raises by repeated squaring: the bits of the largest (1 to 11). Otherwise, and with no
-// objects, 0: specular_power calls pow (BakedScene::shininess_bits).
+// objects, 0: specular_power calls pow (SceneConstants::shininess_bits).
 int shininess_bits(const PreparedScene& scene);
 
 // The flat variant's mesh: vertices {position, face normal, centroid}, and triangles in the mesh's order,

@@ -10,16 +10,16 @@
 namespace shadelab {
 namespace {
 
-VkPipeline build_renderer_pipeline(const Renderer& r, const BakedScene& baked) {
+VkPipeline build_renderer_pipeline(const Renderer& r, const SceneConstants& constants) {
     const RenderOptions& o = r.options;
-    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, baked};
+    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, constants};
     return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
 }
 
 // What a pipeline for the scene as it stands is specialised to: its eye, lights and material where
 // they are baked, and in any case how specular_power raises its shininesses.
-BakedScene specialisation(const Renderer& r) {
-    BakedScene b = r.options.bake_scene ? bake_scene(r.scene) : BakedScene{};
+SceneConstants scene_constants(const Renderer& r) {
+    SceneConstants b = r.options.bake_scene ? bake_scene(r.scene) : SceneConstants{};
     b.shininess_bits = shininess_bits(r.scene);
     return b;
 }
@@ -42,8 +42,8 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     r.options = options;
     try {
         r.layout = create_pipeline_layout(ctx);
-        r.baked = specialisation(r);
-        r.pipeline = build_renderer_pipeline(r, r.baked);
+        r.constants = scene_constants(r);
+        r.pipeline = build_renderer_pipeline(r, r.constants);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
         r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
@@ -94,12 +94,12 @@ void update_uniforms(Renderer& r) {
     if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
     // A change the pipeline was specialised to (a baked light moved, a shininess edited in the viewer
     // stopped being whole or needs another bit) needs a new one.
-    const BakedScene baked = specialisation(r);
-    if (baked == r.baked) return;
-    VkPipeline pipeline = build_renderer_pipeline(r, baked);  // the old one stays if this throws
+    const SceneConstants constants = scene_constants(r);
+    if (constants == r.constants) return;
+    VkPipeline pipeline = build_renderer_pipeline(r, constants);  // the old one stays if this throws
     vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
     r.pipeline = pipeline;
-    r.baked = baked;
+    r.constants = constants;
 }
 
 FrameTimes render_frames(Renderer& r, int frames) {

@@ -35,7 +35,7 @@ struct Renderer {
     RenderOptions options;
     PipelineLayout layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    BakedScene baked;  // what `pipeline` was specialised to
+    SceneConstants constants;  // what `pipeline` was specialised to
     GpuScene gpu;
     RenderTarget target;
     FrameQueries queries;
@@ -64,7 +64,7 @@ void destroy_renderer(Renderer& renderer);
 
 // Writes renderer.scene's camera, lights and materials to the GPU again, after they changed
 // (aspect from the options' size), and builds a new pipeline if they were baked into the old one or a
-// shininess changed how specular_power raises it (BakedScene::shininess_bits).
+// shininess changed how specular_power raises it (SceneConstants::shininess_bits).
 // Meshes, the light count and the variant stay as they are. Only while no frame is in flight.
 void update_uniforms(Renderer& renderer);
 
