@@ -132,11 +132,24 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     rendering.pColorAttachments = colors.data();
     rendering.pDepthAttachment = &depth;
 
-    if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
+    // The order below is valid Vulkan for any driver, and chosen for lavapipe 22.3, which runs a frame
+    // as scenes: its queue thread bins commands into tiles, and a flush hands the scene to its two
+    // rasteriser threads. Its framebuffer takes its sample count from the pipeline bound, and a
+    // framebuffer that changes flushes. Bound only inside the rendering (as draw_meshes binds it), the
+    // pipeline sent the clear to the rasterisers as a scene of its own, which ran beside or after the
+    // geometry; bound before, the clear is binned into each tile ahead of its triangles. The
+    // statistics query begins inside the rendering so as not to be a scene of its own either, and the
+    // end timestamp comes before the layout transitions, since lavapipe waits for its rasterisers at a
+    // barrier unless it is a command buffer's first or last command or follows another. The first
+    // transition above is such a wait, and keeps the start timestamp ahead of the geometry. By
+    // lavapipe's source, a frame went from five scenes to three (the README's levers table).
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBeginRendering(cmd, &rendering);
+    if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
     draw_meshes(cmd, target.extent, scene, layout, pipeline);
-    vkCmdEndRendering(cmd);
     if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
+    vkCmdEndRendering(cmd);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries.timestamps, 1);
 
     transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -145,7 +158,6 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
         transition_image(cmd, target.ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries.timestamps, 1);
 }
 
 void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids) {
