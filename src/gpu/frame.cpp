@@ -132,17 +132,16 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     rendering.pColorAttachments = colors.data();
     rendering.pDepthAttachment = &depth;
 
-    // The order below is valid Vulkan for any driver, and chosen for lavapipe 22.3, which runs a frame
-    // as scenes: its queue thread bins commands into tiles, and a flush hands the scene to its two
-    // rasteriser threads. Its framebuffer takes its sample count from the pipeline bound, and a
-    // framebuffer that changes flushes. Bound only inside the rendering (as draw_meshes binds it), the
-    // pipeline sent the clear to the rasterisers as a scene of its own, which ran beside or after the
-    // geometry; bound before, the clear is binned into each tile ahead of its triangles. The
-    // statistics query begins inside the rendering so as not to be a scene of its own either, and the
-    // end timestamp comes before the layout transitions, since lavapipe waits for its rasterisers at a
-    // barrier unless it is a command buffer's first or last command or follows another. The first
-    // transition above is such a wait, and keeps the start timestamp ahead of the geometry. By
-    // lavapipe's source, a frame went from five scenes to three (the README's levers table).
+    // The order below is valid for any driver and chosen for lavapipe 22.3, which bins commands into
+    // tiles on its queue thread and hands each flushed "scene" to its two rasteriser threads. It
+    // flushes when the framebuffer changes, and the framebuffer takes its sample count from the
+    // pipeline bound: bound only inside the rendering (in draw_meshes), the pipeline made the clear a
+    // scene of its own, rasterised apart from the draw; bound before, the clear is binned into each
+    // tile ahead of its triangles. The statistics query begins inside the rendering so as not to be a
+    // scene of its own, and the end timestamp precedes the layout transitions, because lavapipe waits
+    // for its rasterisers at a barrier unless it is a command buffer's first or last command or follows
+    // another. The first transition above is such a wait, and keeps the start timestamp ahead of the
+    // geometry. By lavapipe's source, a frame went from five scenes to three (the README's levers).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBeginRendering(cmd, &rendering);
     if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
