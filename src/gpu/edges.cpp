@@ -66,9 +66,10 @@ void record_edges(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);  // before the rendering, as record_frame does
     vkCmdBeginRendering(cmd, &rendering);
     // The same draws as record_frame's, so each line lies on a triangle that frame drew.
-    draw_meshes(cmd, target.extent, scene, layout, pipeline);
+    draw_meshes(cmd, target.extent, scene, layout);
     vkCmdEndRendering(cmd);
     transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -67,13 +67,11 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& q) {
     return r;
 }
 
-void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, const PipelineLayout& layout,
-                 VkPipeline pipeline) {
+void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, const PipelineLayout& layout) {
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
     for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
         const GpuMesh& m = scene.meshes[i];
@@ -135,17 +133,17 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     // The order below is valid for any driver and chosen for lavapipe 22.3, which bins commands into
     // tiles on its queue thread and hands each flushed "scene" to its two rasteriser threads. It
     // flushes when the framebuffer changes, and the framebuffer takes its sample count from the
-    // pipeline bound: bound only inside the rendering (in draw_meshes), the pipeline made the clear a
-    // scene of its own, rasterised apart from the draw; bound before, the clear is binned into each
-    // tile ahead of its triangles. The statistics query begins inside the rendering so as not to be a
-    // scene of its own, and the end timestamp precedes the layout transitions, because lavapipe waits
-    // for its rasterisers at a barrier unless it is a command buffer's first or last command or follows
+    // pipeline bound: bound inside the rendering, the pipeline made the clear a scene of its own,
+    // rasterised apart from the draw; bound before, the clear is binned into each tile ahead of its
+    // triangles. The statistics query begins inside the rendering so as not to be a scene of its own,
+    // and the end timestamp precedes the layout transitions, because lavapipe waits for its
+    // rasterisers at a barrier unless it is a command buffer's first or last command or follows
     // another. The first transition above is such a wait, and keeps the start timestamp ahead of the
     // geometry. By lavapipe's source, a frame went from five scenes to three (the README's levers).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBeginRendering(cmd, &rendering);
     if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
-    draw_meshes(cmd, target.extent, scene, layout, pipeline);
+    draw_meshes(cmd, target.extent, scene, layout);
     if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries.timestamps, 1);

@@ -42,11 +42,11 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
                   VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
 
-// Inside a rendering pass over `extent`: sets the viewport and scissor to it, binds `pipeline` and the
-// scene's descriptor set, and draws every mesh of `scene` (per object: front face, and its material and
-// index as push constants). record_frame and the viewer's edges share it.
-void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, const PipelineLayout& layout,
-                 VkPipeline pipeline);
+// Inside a rendering pass over `extent`, with the pipeline bound (before the rendering began:
+// record_frame says why): sets the viewport and scissor to it, binds the scene's descriptor set, and
+// draws every mesh of `scene` (per object: front face, and its material and index as push constants).
+// record_frame and the viewer's edges share it.
+void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, const PipelineLayout& layout);
 
 // Copies the colour image (and the ID image, if any) into host-visible buffers sized for them,
 // and makes the writes visible to the host. Call after record_frame in the same or a later submission.
