@@ -1,6 +1,9 @@
 // Back-face culling on the CPU (mesh/back_faces.h) against an independent test: the winding of each
 // triangle projected to the screen, as a rasteriser sees it.
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -132,6 +135,47 @@ TEST(BackFaces, TriangleNumbersAreOptional) {
     ASSERT_EQ(n, with.triangles.size());
     out.resize(3 * size_t(n));
     EXPECT_EQ(out, with.indices);
+}
+
+TEST(BackFaces, BlocksOfEightKeepWhatEachTriangleAloneWould) {
+    // keep_front_faces tests eight triangles at a time and skips or copies a block whole where it can.
+    // Against the definition, triangle by triangle in double: a sphere's triangles in a random order,
+    // so that most blocks are mixed, and 2,050 of them, so that the last two fall outside a block.
+    Mesh sphere = make_sphere(41, 26);
+    const size_t triangles = sphere.triangle_count();
+    ASSERT_EQ(triangles % 8, 2u);
+    std::vector<uint32_t> order(triangles);
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), std::mt19937(7));
+    std::vector<uint32_t> shuffled;
+    for (uint32_t t : order) shuffled.insert(shuffled.end(), &sphere.indices[3 * t], &sphere.indices[3 * t] + 3);
+    sphere.indices = shuffled;
+    const FacePlanes faces = face_planes(sphere.positions, sphere.indices);
+    for (const glm::vec3 eye : {glm::vec3(0.3f, -0.2f, 2.5f), glm::vec3(-4, 1, 0.5f), glm::vec3(0, 0, 0)}) {
+        SCOPED_TRACE(eye.x);
+        const Kept k = keep(sphere, eye);
+        const double margin = double(kEdgeOnMargin) * (glm::length(glm::dvec3(eye - faces.center)) + double(faces.radius));
+        std::vector<uint32_t> expected;
+        size_t mixed_blocks = 0, in_block = 0;
+        for (size_t t = 0; t < triangles; ++t) {
+            const glm::dvec4 plane(faces.plane(t));
+            const double distance = glm::dot(glm::dvec3(plane), glm::dvec3(eye)) + plane.w;
+            ASSERT_GT(std::abs(distance + margin), 1e-5) << "triangle " << t << " is too close to the threshold to tell";
+            if (distance > -margin) expected.push_back(uint32_t(t));
+            in_block += distance > -margin;
+            if (t % 8 == 7) {
+                mixed_blocks += in_block != 0 && in_block != 8;
+                in_block = 0;
+            }
+        }
+        EXPECT_EQ(k.triangles, expected);
+        ASSERT_EQ(k.indices.size(), 3 * expected.size());
+        for (size_t j = 0; j < expected.size(); ++j)
+            for (int i = 0; i < 3; ++i) ASSERT_EQ(k.indices[3 * j + i], sphere.indices[3 * expected[j] + i]);
+        // From inside (the centre), every plane faces away by the radius: nothing is kept.
+        if (eye == glm::vec3(0, 0, 0)) EXPECT_TRUE(expected.empty());
+        else EXPECT_GT(mixed_blocks, triangles / 8 / 2);  // the random order mixes most blocks
+    }
 }
 
 TEST(BackFaces, EmptyMeshKeepsNothing) {

@@ -2,19 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <numeric>
 
 namespace shadelab {
 
 FacePlanes face_planes(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
     FacePlanes f;
     const size_t triangles = indices.size() / 3;
-    f.planes.resize(triangles);
+    f.nx.resize(triangles);
+    f.ny.resize(triangles);
+    f.nz.resize(triangles);
+    f.d.resize(triangles);
     // In double: the plane of a long thin triangle far from the origin loses digits in float.
     for (size_t t = 0; t < triangles; ++t) {
         const glm::dvec3 a = positions[indices[3 * t]], b = positions[indices[3 * t + 1]], c = positions[indices[3 * t + 2]];
         const glm::dvec3 n = glm::cross(b - a, c - a);
         const double len = glm::length(n);
-        f.planes[t] = len > 0.0 ? glm::vec4(glm::dvec4(n / len, -glm::dot(n / len, a))) : glm::vec4(0, 0, 0, 1);
+        const glm::vec4 plane = len > 0.0 ? glm::vec4(glm::dvec4(n / len, -glm::dot(n / len, a))) : glm::vec4(0, 0, 0, 1);
+        f.nx[t] = plane.x;
+        f.ny[t] = plane.y;
+        f.nz[t] = plane.z;
+        f.d[t] = plane.w;
     }
     if (positions.empty()) return f;
     glm::dvec3 lo = positions[0], hi = positions[0];
@@ -33,21 +42,62 @@ FacePlanes face_planes(const std::vector<glm::vec3>& positions, const std::vecto
 
 namespace {
 
+// Eight lanes of GCC's and Clang's portable vector extension: plain SSE2 pairs on x86-64, NEON on arm64.
+typedef float Floats8 __attribute__((vector_size(32)));
+typedef int32_t Ints8 __attribute__((vector_size(32)));
+
+// Through a reference: a function returning a 32-byte vector has no fixed ABI without AVX.
+Floats8& load8(Floats8& v, const float* p) {
+    std::memcpy(&v, p, sizeof(v));
+    return v;
+}
+
+// Copies triangle t's three indices to slot `kept` of the output, and its number.
+template <bool kNumbers>
+void put(const uint32_t* indices, size_t t, uint32_t kept, uint32_t* out_indices, uint32_t* out_triangles) {
+    out_indices[3 * size_t(kept)] = indices[3 * t];
+    out_indices[3 * size_t(kept) + 1] = indices[3 * t + 1];
+    out_indices[3 * size_t(kept) + 2] = indices[3 * t + 2];
+    if constexpr (kNumbers) out_triangles[kept] = uint32_t(t);
+}
+
 template <bool kNumbers>
 uint32_t keep(const FacePlanes& faces, const uint32_t* indices, const glm::vec3& eye, uint32_t* out_indices,
               uint32_t* out_triangles) {
     // The eye is at most |eye - center| + radius from any triangle.
     const float margin = kEdgeOnMargin * (glm::length(eye - faces.center) + faces.radius);
-    const glm::vec4 e(eye, 1.0f);
-    const size_t triangles = faces.planes.size();
+    const size_t triangles = faces.size();
+    const float *nx = faces.nx.data(), *ny = faces.ny.data(), *nz = faces.nz.data(), *d = faces.d.data();
     uint32_t kept = 0;
-    // Branch-free: every triangle is written, and the count moves on only over the kept ones.
-    for (size_t t = 0; t < triangles; ++t) {
-        out_indices[3 * kept] = indices[3 * t];
-        out_indices[3 * kept + 1] = indices[3 * t + 1];
-        out_indices[3 * kept + 2] = indices[3 * t + 2];
-        if constexpr (kNumbers) out_triangles[kept] = uint32_t(t);
-        kept += glm::dot(faces.planes[t], e) > -margin ? 1u : 0u;
+    size_t t = 0;
+    // Eight triangles at a time. A mesh in vertex-cache order keeps or drops neighbours together (the
+    // bunny seen by `bench`: 49% of its blocks of eight all face away, 38% all face the eye), so a
+    // block is skipped or copied whole, and only a mixed one is copied triangle by triangle.
+    const Ints8 bits = {1, 2, 4, 8, 16, 32, 64, 128};
+    for (; t + 8 <= triangles; t += 8) {
+        // The same float products and sums, in the same order, as the scalar loop below (x86-64's
+        // baseline has no fused multiply-add to contract them), so that where a triangle falls in a
+        // block does not change whether it is kept.
+        Floats8 x, y, z, w;
+        const Floats8 distance = load8(x, nx + t) * eye.x + load8(y, ny + t) * eye.y + load8(z, nz + t) * eye.z + load8(w, d + t);
+        const Ints8 in = (distance > -margin) & bits;
+        const uint32_t mask = uint32_t(in[0] | in[1] | in[2] | in[3] | in[4] | in[5] | in[6] | in[7]);
+        if (mask == 0) continue;
+        if (mask == 0xffu) {
+            std::memcpy(out_indices + 3 * size_t(kept), indices + 3 * t, 24 * sizeof(uint32_t));
+            if constexpr (kNumbers) std::iota(out_triangles + kept, out_triangles + kept + 8, uint32_t(t));
+            kept += 8;
+            continue;
+        }
+        // Branch-free: every triangle is written, and the count moves on only over the kept ones.
+        for (size_t j = 0; j < 8; ++j) {
+            put<kNumbers>(indices, t + j, kept, out_indices, out_triangles);
+            kept += (mask >> j) & 1u;
+        }
+    }
+    for (; t < triangles; ++t) {
+        put<kNumbers>(indices, t, kept, out_indices, out_triangles);
+        kept += nx[t] * eye.x + ny[t] * eye.y + nz[t] * eye.z + d[t] > -margin ? 1u : 0u;
     }
     return kept;
 }

@@ -11,12 +11,17 @@
 namespace shadelab {
 
 struct FacePlanes {
-    // Per triangle, in object space: the unit normal of its counter-clockwise winding in xyz and -n·a
-    // in w, so that dot(plane, (eye, 1)) is the eye's signed distance from the triangle's plane. A
-    // zero-area triangle has no plane and gets (0, 0, 0, 1): always kept, left to the rasteriser.
-    std::vector<glm::vec4> planes;
+    // Per triangle, in object space: the unit normal of its counter-clockwise winding (nx, ny, nz) and
+    // -n·a (d), so that n·eye + d is the eye's signed distance from the triangle's plane. A zero-area
+    // triangle has no plane and gets (0, 0, 0, 1): always kept, left to the rasteriser. Stored as four
+    // arrays rather than one vec4 per triangle so that keep_front_faces tests eight triangles with
+    // each vector instruction.
+    std::vector<float> nx, ny, nz, d;
     glm::vec3 center{0.0f};  // a bounding sphere of the vertices, which bounds the eye's distance
     float radius = 0.0f;     // to every triangle in the margin below
+
+    size_t size() const { return d.size(); }
+    glm::vec4 plane(size_t t) const { return {nx[t], ny[t], nz[t], d[t]}; }
 };
 
 // Triangles whose plane the eye is within sin(1°) of its distance to them (an angle of 1° from
