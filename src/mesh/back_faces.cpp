@@ -42,7 +42,8 @@ FacePlanes face_planes(const std::vector<glm::vec3>& positions, const std::vecto
 
 namespace {
 
-// Eight lanes of GCC's and Clang's portable vector extension: plain SSE2 pairs on x86-64, NEON on arm64.
+// Eight lanes of GCC's and Clang's portable vector extension, lowered to what the target has (on
+// x86-64 without AVX, pairs of SSE2 registers).
 typedef float Floats8 __attribute__((vector_size(32)));
 typedef int32_t Ints8 __attribute__((vector_size(32)));
 

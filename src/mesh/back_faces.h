@@ -14,8 +14,8 @@ struct FacePlanes {
     // Per triangle, in object space: the unit normal of its counter-clockwise winding (nx, ny, nz) and
     // -n·a (d), so that n·eye + d is the eye's signed distance from the triangle's plane. A zero-area
     // triangle has no plane and gets (0, 0, 0, 1): always kept, left to the rasteriser. Stored as four
-    // arrays rather than one vec4 per triangle so that keep_front_faces tests eight triangles with
-    // each vector instruction.
+    // arrays rather than one vec4 per triangle, so that keep_front_faces tests eight triangles at a
+    // time with vector instructions.
     std::vector<float> nx, ny, nz, d;
     glm::vec3 center{0.0f};  // a bounding sphere of the vertices, which bounds the eye's distance
     float radius = 0.0f;     // to every triangle in the margin below
