@@ -75,14 +75,23 @@ uint32_t keep(const FacePlanes& faces, const uint32_t* indices, const glm::vec3&
     // bunny seen by `bench`: 49% of its blocks of eight all face away, 38% all face the eye), so a
     // block is skipped or copied whole, and only a mixed one is copied triangle by triangle.
     const Ints8 bits = {1, 2, 4, 8, 16, 32, 64, 128};
-    for (; t + 8 <= triangles; t += 8) {
-        // The same float products and sums, in the same order, as the scalar loop below (x86-64's
-        // baseline has no fused multiply-add to contract them), so that where a triangle falls in a
-        // block does not change whether it is kept.
-        Floats8 x, y, z, w;
-        const Floats8 distance = load8(x, nx + t) * eye.x + load8(y, ny + t) * eye.y + load8(z, nz + t) * eye.z + load8(w, d + t);
+    // Bit j set where triangle j of the eight whose planes start at these pointers may face the eye.
+    auto block_mask = [&](const float* x, const float* y, const float* z, const float* w) {
+        Floats8 vx, vy, vz, vw;
+        const Floats8 distance = load8(vx, x) * eye.x + load8(vy, y) * eye.y + load8(vz, z) * eye.z + load8(vw, w);
         const Ints8 in = (distance > -margin) & bits;
-        const uint32_t mask = uint32_t(in[0] | in[1] | in[2] | in[3] | in[4] | in[5] | in[6] | in[7]);
+        return uint32_t(in[0] | in[1] | in[2] | in[3] | in[4] | in[5] | in[6] | in[7]);
+    };
+    // Branch-free: each of the `count` triangles from `first` is written, and the count moves on only
+    // over the kept ones.
+    auto copy_kept = [&](size_t first, size_t count, uint32_t mask) {
+        for (size_t j = 0; j < count; ++j) {
+            put<kNumbers>(indices, first + j, kept, out_indices, out_triangles);
+            kept += (mask >> j) & 1u;
+        }
+    };
+    for (; t + 8 <= triangles; t += 8) {
+        const uint32_t mask = block_mask(nx + t, ny + t, nz + t, d + t);
         if (mask == 0) continue;
         if (mask == 0xffu) {
             std::memcpy(out_indices + 3 * size_t(kept), indices + 3 * t, 24 * sizeof(uint32_t));
@@ -90,16 +99,18 @@ uint32_t keep(const FacePlanes& faces, const uint32_t* indices, const glm::vec3&
             kept += 8;
             continue;
         }
-        // Branch-free: every triangle is written, and the count moves on only over the kept ones.
-        for (size_t j = 0; j < 8; ++j) {
-            put<kNumbers>(indices, t + j, kept, out_indices, out_triangles);
-            kept += (mask >> j) & 1u;
-        }
+        copy_kept(t, 8, mask);
     }
-    for (; t < triangles; ++t) {
-        put<kNumbers>(indices, t, kept, out_indices, out_triangles);
-        kept += nx[t] * eye.x + ny[t] * eye.y + nz[t] * eye.z + d[t] > -margin ? 1u : 0u;
-    }
+    // The last one to seven triangles: the same test on a block padded with zeros, whose extra lanes
+    // are not read, so that every triangle is decided by the one expression above.
+    const size_t rest = triangles - t;
+    if (rest == 0) return kept;
+    float x[8] = {}, y[8] = {}, z[8] = {}, w[8] = {};
+    std::copy(nx + t, nx + triangles, x);
+    std::copy(ny + t, ny + triangles, y);
+    std::copy(nz + t, nz + triangles, z);
+    std::copy(d + t, d + triangles, w);
+    copy_kept(t, rest, block_mask(x, y, z, w));
     return kept;
 }
 
