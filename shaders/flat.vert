@@ -15,6 +15,5 @@ void main() {
     ObjectData object = objects[draw.object];
     gl_Position = frame.view_proj * (object.model * vec4(in_position, 1.0));
     vec3 C = (object.model * vec4(in_centroid, 1.0)).xyz;
-    vec3 N = safe_normalize(mat3(object.normal_matrix) * in_face_normal);
-    out_color = illuminate(C, N, object_material());
+    out_color = illuminate(C, mat3(object.normal_matrix) * in_face_normal, object_material());
 }

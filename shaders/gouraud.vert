@@ -13,6 +13,5 @@ void main() {
     ObjectData object = objects[draw.object];
     vec4 P = object.model * vec4(in_position, 1.0);
     gl_Position = frame.view_proj * P;
-    vec3 N = safe_normalize(mat3(object.normal_matrix) * in_normal);
-    out_color = illuminate(P.xyz, N, object_material());
+    out_color = illuminate(P.xyz, mat3(object.normal_matrix) * in_normal, object_material());
 }

@@ -4,7 +4,9 @@
 //   I = sum over lights of  la*ma + ld*md*max(N.L, 0) + ls*ms*max(V.R, 0)^n,   R = 2(N.L)N - L
 //
 // with no specular where N.L <= 0. Blinn-Phong (beyond the seed) replaces V.R by N.H, H = normalize(L+V).
-// The sum is not clamped here: each variant clamps once, at the end.
+// The sum is not clamped here: each variant clamps once, at the end. Blinn-Phong computes its N.L and
+// N.H as cosines of vectors it never normalises (cosine(), below); the oracle takes the textbook's
+// unit vectors, so the tests check that the two agree.
 #include "scene.glsl"
 
 // normalize() of a zero vector is undefined in GLSL (NaN on most drivers); a zero vector stays zero,
@@ -35,26 +37,41 @@ float specular_power(float x, float n) {
     return power;
 }
 
-// L: the unit vector from P to the light. Point: normalize(position - P); directional: -normalize(direction).
-vec3 light_vector(LightData light, vec3 P) {
-    return safe_normalize(light.position.xyz - P * light.position.w);
+// The cosine of the angle between a and b: dot(normalize(a), normalize(b)) with one square root and
+// one division where normalising both takes two of each. lavapipe compiles each inversesqrt as a
+// vsqrtps and a vdivps, the slowest instructions of a pixel; this way Blinn-Phong's pixel takes two
+// divisions instead of four (one for N.L, one for N.H), and square roots for |to_light| and |to_eye|.
+// 0 where either is zero, as with safe_normalize().
+float cosine(vec3 a, vec3 b) {
+    float len2 = dot(a, a) * dot(b, b);
+    return len2 > 0.0 ? dot(a, b) * inversesqrt(len2) : 0.0;
 }
 
-// The model at world-space point P with unit normal N, for one object's material.
+// P to the light, not normalised. Point: position - P; directional: -direction.
+vec3 light_vector(LightData light, vec3 P) {
+    return light.position.xyz - P * light.position.w;
+}
+
+// The model at world-space point P with normal N, of any length, for one object's material.
 vec3 illuminate(vec3 P, vec3 N, Material material) {
     vec3 ma = material.ambient.rgb;
     vec3 md = material.diffuse.rgb;
     vec3 ms = material.specular.rgb;
     float n = material.specular.w;
-    vec3 V = safe_normalize(scene_eye() - P);
+    // Blinn-Phong reads only the unnormalised vectors (to_eye, to_light, N), the other variants only
+    // the unit ones (V, L, unit_N); with BLINN a constant, what a pipeline does not read is not compiled.
+    vec3 to_eye = scene_eye() - P;
+    vec3 V = safe_normalize(to_eye);
+    vec3 unit_N = safe_normalize(N);
     vec3 I = vec3(0.0);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightData light = scene_light(i);
         vec3 la = light.ambient.rgb;
         vec3 ld = light.diffuse.rgb;
         vec3 ls = light.specular.rgb;
-        vec3 L = light_vector(light, P);
-        float NdotL = dot(N, L);
+        vec3 to_light = light_vector(light, P);
+        vec3 L = safe_normalize(to_light);
+        float NdotL = BLINN ? cosine(N, to_light) : dot(unit_N, L);
         if ((TERMS & SHADELAB_TERM_AMBIENT) != 0)
             I += la * ma;
         if (NdotL > 0.0) {
@@ -63,10 +80,12 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
             if ((TERMS & SHADELAB_TERM_SPECULAR) != 0) {
                 float base;
                 if (BLINN) {
-                    vec3 H = safe_normalize(L + V);
-                    base = dot(N, H);
+                    // L + V times |to_light| |to_eye|: H's direction without normalising L or V. An eye at P
+                    // itself would make it zero where the textbook's H is L, but no pixel is at the eye.
+                    vec3 H = length(to_eye) * to_light + length(to_light) * to_eye;
+                    base = cosine(N, H);
                 } else {
-                    vec3 R = 2.0 * NdotL * N - L;
+                    vec3 R = 2.0 * NdotL * unit_N - L;
                     base = dot(V, R);
                 }
                 I += ls * ms * specular_power(base, n);

@@ -7,7 +7,6 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 
 void main() {
-    // Interpolated unit vectors are shorter than unit: renormalise before lighting.
-    vec3 N = safe_normalize(in_normal);
-    write_output(illuminate(in_position, N, object_material()), draw.object);
+    // Interpolated unit vectors are shorter than unit; illuminate() divides their length out.
+    write_output(illuminate(in_position, in_normal, object_material()), draw.object);
 }

@@ -81,6 +81,5 @@ void main() {
     vec4 P = object.model * vec4(eye + t * d, 1.0);
     vec4 clip = frame.view_proj * P;
     gl_FragDepth = clip.z / clip.w;
-    vec3 N = safe_normalize(mat3(object.normal_matrix) * n);
-    write_output(illuminate(P.xyz, N, object_material()), draw.object);
+    write_output(illuminate(P.xyz, mat3(object.normal_matrix) * n, object_material()), draw.object);
 }

@@ -90,12 +90,28 @@ TEST(Lighting, BlinnPhongUsesTheHalfVector) {
     expect_near(illuminate(kOrigin, kUp, {0, 0, 2}, lights, m, false), glm::dvec3(std::pow(std::cos(M_PI / 4), 16)));
 }
 
+TEST(Lighting, TheNormalsLengthDoesNotMatter) {
+    // The variants pass N as the rasteriser interpolated it (shorter than unit) or as the normal
+    // matrix scaled it: the light at 45 degrees gives N.L = cos(45deg) whatever N's length.
+    const Material m = material({0, 0, 0}, {0.5, 0.5, 0.5}, {1, 1, 1}, 16);
+    const std::vector<ShadeLight> lights{point_light({1, 0, 1}, {0, 0, 0}, {1, 1, 1}, {1, 1, 1})};
+    for (const double length : {0.25, 1.0, 3.0}) {
+        const glm::dvec3 N = length * kUp;
+        expect_near(illuminate(kOrigin, N, {0, 0, 2}, lights, m, false),
+                    glm::dvec3(0.5 * std::cos(M_PI / 4) + std::pow(std::cos(M_PI / 4), 16)));
+        expect_near(illuminate(kOrigin, N, {0, 0, 2}, lights, m, true),
+                    glm::dvec3(0.5 * std::cos(M_PI / 4) + std::pow(std::cos(M_PI / 8), 16)));
+    }
+}
+
 TEST(Lighting, DirectionalLightShinesAlongItsDirection) {
     Light l;
     l.type = LightType::Directional;
     l.direction = {0, 0, -2};  // travelling down -Z onto a surface facing +Z: L = +Z
     const ShadeLight s = shade_light(l);
-    expect_near(light_vector(s, {5, 5, 5}), {0, 0, 1});
+    // -direction wherever P is; illuminate() normalises it.
+    expect_near(light_vector(s, {5, 5, 5}), {0, 0, 2});
+    expect_near(light_vector(s, {-1, 0, 7}), {0, 0, 2});
 }
 
 TEST(Lighting, LightsSumAndTermsSelect) {

@@ -31,7 +31,7 @@ double specular_power(double x, double n) {
 }
 
 glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P) {
-    return safe_normalize(glm::dvec3(light.position) - P * light.position.w);
+    return glm::dvec3(light.position) - P * light.position.w;
 }
 
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
@@ -40,14 +40,19 @@ glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3
     const glm::dvec3 md = material.diffuse;
     const glm::dvec3 ms = material.specular;
     const double n = material.shininess;
-    const glm::dvec3 V = safe_normalize(eye - P);
+    const glm::dvec3 to_eye = eye - P;
+    const glm::dvec3 V = safe_normalize(to_eye);
+    const glm::dvec3 unit_N = safe_normalize(N);
     glm::dvec3 I(0.0);
     for (const ShadeLight& light : lights) {
         const glm::dvec3 la = light.la;
         const glm::dvec3 ld = light.ld;
         const glm::dvec3 ls = light.ls;
-        const glm::dvec3 L = light_vector(light, P);
-        const double NdotL = glm::dot(N, L);
+        const glm::dvec3 to_light = light_vector(light, P);
+        const glm::dvec3 L = safe_normalize(to_light);
+        // The textbook's unit vectors for every variant: the shader's Blinn-Phong takes cosines of
+        // unnormalised ones instead, and the tests check it against these.
+        const double NdotL = glm::dot(unit_N, L);
         if (terms & SHADELAB_TERM_AMBIENT)
             I += la * ma;
         if (NdotL > 0.0) {
@@ -57,9 +62,9 @@ glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3
                 double base;
                 if (blinn) {
                     const glm::dvec3 H = safe_normalize(L + V);
-                    base = glm::dot(N, H);
+                    base = glm::dot(unit_N, H);
                 } else {
-                    const glm::dvec3 R = 2.0 * NdotL * N - L;
+                    const glm::dvec3 R = 2.0 * NdotL * unit_N - L;
                     base = glm::dot(V, R);
                 }
                 I += ls * ms * specular_power(base, n);

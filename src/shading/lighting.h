@@ -25,10 +25,11 @@ std::vector<ShadeLight> shade_lights(const std::vector<Light>& lights);
 glm::dvec3 safe_normalize(const glm::dvec3& v);
 // max(x, 0)^n, 0 for x <= 0 (GLSL's pow is undefined for x < 0 and 0^0).
 double specular_power(double x, double n);
-// L: the unit vector from P to the light.
+// P to the light, not normalised: position - P for a point light, -direction for a directional one.
 glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P);
 
-// The unclamped sum over lights at P with unit normal N, seen from `eye`. terms: SHADELAB_TERM_* bits.
+// The unclamped sum over lights at P with normal N (of any length), seen from `eye`. terms:
+// SHADELAB_TERM_* bits.
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
                       const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL);
 
