@@ -51,6 +51,17 @@ TEST(FlatMesh, SphereTorusCubePlane) {
     expect_provoking_mesh(make_plane(3));
 }
 
+// Triangles that pile onto the same three positions, each rotated: all but three must start where
+// another triangle already does, and every corner reuses a vertex.
+TEST(FlatMesh, TrianglesPiledOnOnePosition) {
+    Mesh pile;
+    pile.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (int r = 0; r < 60; ++r)
+        pile.indices.insert(pile.indices.end(), {0, 1, 2, 1, 2, 0, 2, 0, 1});
+    expect_provoking_mesh(pile);
+    EXPECT_EQ(flat_mesh(pile).vertices.size() / 9, pile.triangle_count());
+}
+
 // About one vertex per triangle, not de-indexing's three.
 TEST(FlatMesh, AboutOneVertexPerTriangle) {
     const Mesh sphere = make_sphere(64, 32);
