@@ -58,9 +58,11 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
     vec3 md = material.diffuse.rgb;
     vec3 ms = material.specular.rgb;
     float n = material.specular.w;
-    // Blinn-Phong reads only the unnormalised vectors (to_eye, to_light, N), the other variants only
-    // the unit ones (V, L, unit_N); with BLINN a constant, what a pipeline does not read is not compiled.
+    // Blinn-Phong reads only the unnormalised vectors (to_eye, to_light, N) and eye_distance, the
+    // other variants only the unit ones (V, L, unit_N); with BLINN a constant, what a pipeline does
+    // not read is not compiled. The eye's distance is the same for every light, so it is taken once.
     vec3 to_eye = scene_eye() - P;
+    float eye_distance = length(to_eye);
     vec3 V = safe_normalize(to_eye);
     vec3 unit_N = safe_normalize(N);
     vec3 I = vec3(0.0);
@@ -82,7 +84,7 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
                 if (BLINN) {
                     // L + V times |to_light| |to_eye|: H's direction without normalising L or V. An eye at P
                     // itself would make it zero where the textbook's H is L, but no pixel is at the eye.
-                    vec3 H = length(to_eye) * to_light + length(to_light) * to_eye;
+                    vec3 H = eye_distance * to_light + length(to_light) * to_eye;
                     base = cosine(N, H);
                 } else {
                     vec3 R = 2.0 * NdotL * unit_N - L;
