@@ -162,20 +162,21 @@ TEST_F(GpuTest, MirroredObjectShowsOutwardFrontFaces) {
 // it draws: each oracle scene in each variant gives the same bytes and the same triangle per pixel
 // with it and without it, and the same fragment shader runs (counted before the depth test, so a
 // front face it dropped by mistake would show there even where another covers it), while the vertex
-// shader runs for fewer vertices.
+// shader runs for fewer vertices. The same holds for the last of two frames, which render_frames
+// culled into the index buffers' other half and recorded while the first one rendered.
 TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
     ASSERT_TRUE(test::gpu().has_statistics);
     struct Frame {
         Readback pixels;
         FrameTimes counts;
     };
-    auto draw = [](const PreparedScene& scene, Shading s, bool cull) {
+    auto draw = [](const PreparedScene& scene, Shading s, bool cull, int frames = 1) {
         RenderOptions options = options_for(s);
         options.write_ids = true;
         options.cull_on_cpu = cull;
         Renderer r = create_renderer(test::gpu(), scene, options);
         Frame f;
-        f.counts = render_frames(r, 1);
+        f.counts = render_frames(r, frames);
         f.pixels = read_back(r);
         destroy_renderer(r);
         return f;
@@ -185,11 +186,15 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
         const PreparedScene scene = prepare_scene(scene_from(c.json));
         for (Shading s : kAllShadings) {
             SCOPED_TRACE(std::string(c.name) + " " + to_string(s));
-            const Frame on = draw(scene, s, true), off = draw(scene, s, false);
+            const Frame on = draw(scene, s, true), off = draw(scene, s, false), second = draw(scene, s, true, 2);
             EXPECT_EQ(on.pixels.ids, off.pixels.ids);
             EXPECT_EQ(on.pixels.color.pixels, off.pixels.color.pixels);
             EXPECT_EQ(on.counts.fragment_invocations, off.counts.fragment_invocations);
             EXPECT_LE(on.counts.vertex_invocations, off.counts.vertex_invocations);
+            EXPECT_EQ(second.pixels.ids, on.pixels.ids);
+            EXPECT_EQ(second.pixels.color.pixels, on.pixels.color.pixels);
+            EXPECT_EQ(second.counts.fragment_invocations, on.counts.fragment_invocations);
+            EXPECT_EQ(second.counts.vertex_invocations, on.counts.vertex_invocations);
             vertices_on += on.counts.vertex_invocations;
             vertices_off += off.counts.vertex_invocations;
         }

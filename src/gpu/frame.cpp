@@ -82,7 +82,7 @@ void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, 
         vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
         vkCmdPushConstants(cmd, layout.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, kDrawDataSize, &m.draw);
         vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, m.count, 1, 0, 0, 0);
+        vkCmdDrawIndexed(cmd, m.count, 1, m.first, 0, 0);
     }
 }
 

@@ -34,7 +34,9 @@ GpuMesh upload_mesh(const Context& ctx, const PreparedObject& object, Shading sh
     }
     m.count = uint32_t(m.all_indices.size());
     m.vertices = create_buffer_with(ctx, v.data(), v.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    m.indices = create_buffer_with(ctx, m.all_indices.data(), m.all_indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    std::vector<uint32_t> halves(m.all_indices);
+    halves.insert(halves.end(), m.all_indices.begin(), m.all_indices.end());
+    m.indices = create_buffer_with(ctx, halves.data(), halves.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     m.faces = face_planes(mesh.positions, mesh.indices);
     m.drawn_triangles.resize(m.all_indices.size() / 3);
     std::iota(m.drawn_triangles.begin(), m.drawn_triangles.end(), 0u);
@@ -198,14 +200,15 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
     return g;
 }
 
-void cull_back_faces(GpuScene& g, const PreparedScene& scene, bool number_triangles) {
+void cull_back_faces(GpuScene& g, const PreparedScene& scene, bool number_triangles, int half) {
     for (size_t i = 0; i < g.meshes.size() && i < scene.objects.size(); ++i) {
         GpuMesh& m = g.meshes[i];
         if (m.all_indices.empty()) continue;
         // The test is on the object's own planes, so the eye goes into object space instead.
         const glm::dvec4 eye = glm::inverse(scene.objects[i].model) * glm::dvec4(scene.scene.camera.eye, 1.0);
+        m.first = half ? uint32_t(m.all_indices.size()) : 0u;
         const uint32_t kept = keep_front_faces(m.faces, m.all_indices.data(), glm::vec3(glm::dvec3(eye) / eye.w),
-                                               static_cast<uint32_t*>(m.indices.mapped),
+                                               static_cast<uint32_t*>(m.indices.mapped) + m.first,
                                                number_triangles ? m.drawn_triangles.data() : nullptr);
         m.count = 3 * kept;
     }

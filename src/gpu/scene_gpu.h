@@ -38,7 +38,11 @@ static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataS
 
 struct GpuMesh {
     Buffer vertices;
-    Buffer indices;       // what is drawn: every triangle, until cull_back_faces keeps fewer
+    // Two halves, each with room for every triangle: what is drawn, every triangle in both until
+    // cull_back_faces writes fewer to one. Two, so that the next frame's cull can write one half while
+    // the frame before it still reads the other (render_frames).
+    Buffer indices;
+    uint32_t first = 0;   // the first index drawn: 0, or the start of the second half
     uint32_t count = 0;   // indices drawn; 0 for a mesh without triangles, which has no buffers
     bool mirrored = false;
     DrawData draw;        // pushed before its draw
@@ -90,10 +94,11 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
                       double aspect);
 void destroy_gpu_scene(const Context& ctx, GpuScene& scene);
 
-// Rewrites each mesh's index buffer with the triangles that may face the scene's camera
-// (mesh/back_faces.h). Call it before recording a frame whenever the camera may have moved, and only
-// while no submitted frame still reads the buffers. `number_triangles` also fills drawn_triangles,
-// which only a frame that writes primitive IDs needs.
-void cull_back_faces(GpuScene& gpu, const PreparedScene& scene, bool number_triangles);
+// Rewrites half `half` (0 or 1) of each mesh's index buffer with the triangles that may face the
+// scene's camera (mesh/back_faces.h), and points the meshes' `first` and `count` at it. Call it before
+// recording a frame whenever the camera may have moved, and only while no submitted frame still reads
+// that half. `number_triangles` also fills drawn_triangles, which only a frame that writes primitive
+// IDs needs, and which then describe the frame culled last.
+void cull_back_faces(GpuScene& gpu, const PreparedScene& scene, bool number_triangles, int half = 0);
 
 } // namespace shadelab

@@ -56,8 +56,8 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.command_pool;
         alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &r.cmd));
+        alloc.commandBufferCount = uint32_t(r.cmds.size());
+        VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, r.cmds.data()));
         VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         VK_CHECK(vkCreateFence(ctx.device, &fence, nullptr, &r.fence));
     } catch (...) {
@@ -72,7 +72,7 @@ void destroy_renderer(Renderer& r) {
     const Context& ctx = *r.ctx;
     vkDeviceWaitIdle(ctx.device);
     if (r.fence) vkDestroyFence(ctx.device, r.fence, nullptr);
-    if (r.cmd) vkFreeCommandBuffers(ctx.device, ctx.command_pool, 1, &r.cmd);
+    if (r.cmds[0]) vkFreeCommandBuffers(ctx.device, ctx.command_pool, uint32_t(r.cmds.size()), r.cmds.data());
     destroy_buffer(ctx, r.color_readback);
     destroy_buffer(ctx, r.id_readback);
     destroy_queries(ctx, r.queries);
@@ -102,27 +102,40 @@ void update_uniforms(Renderer& r) {
     r.constants = constants;
 }
 
+namespace {
+
+// Culls into half `slot` of the index buffers and records the frame that draws it into cmds[slot].
+void prepare_frame(Renderer& r, int slot) {
+    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids, slot);
+    VkCommandBuffer cmd = r.cmds[size_t(slot)];
+    VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record_frame(cmd, r.target, r.gpu, r.layout, r.pipeline, glm::vec3(r.scene.scene.background), r.queries);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+}
+
+} // namespace
+
 FrameTimes render_frames(Renderer& r, int frames) {
     const Context& ctx = *r.ctx;
     FrameTimes times;
     times.wall_ms.reserve(size_t(frames));  // no allocation inside the timed loop
     times.gpu_ms.reserve(size_t(frames));
-    const glm::vec3 background(r.scene.scene.background);
+    auto start = std::chrono::steady_clock::now();
+    prepare_frame(r, 0);
     for (int f = 0; f < frames; ++f) {
-        auto start = std::chrono::steady_clock::now();
-        if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
-        VK_CHECK(vkResetCommandBuffer(r.cmd, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        VK_CHECK(vkBeginCommandBuffer(r.cmd, &begin));
-        record_frame(r.cmd, r.target, r.gpu, r.layout, r.pipeline, background, r.queries);
-        VK_CHECK(vkEndCommandBuffer(r.cmd));
+        const int slot = f & 1;
         VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = r.cmd;
+        cmd_info.commandBuffer = r.cmds[size_t(slot)];
         VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
         submit.commandBufferInfoCount = 1;
         submit.pCommandBufferInfos = &cmd_info;
         VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &submit, r.fence));
+        // The next frame's half and command buffer are the ones this frame does not read. It shares
+        // the query pool, which it resets when it runs, after this frame's results are read below.
+        if (f + 1 < frames) prepare_frame(r, slot ^ 1);
         VK_CHECK(vkWaitForFences(ctx.device, 1, &r.fence, VK_TRUE, UINT64_MAX));
         VK_CHECK(vkResetFences(ctx.device, 1, &r.fence));
         auto end = std::chrono::steady_clock::now();
@@ -131,6 +144,7 @@ FrameTimes render_frames(Renderer& r, int frames) {
         times.gpu_ms.push_back(q.gpu_ms);
         times.vertex_invocations = q.vertex_invocations;
         times.fragment_invocations = q.fragment_invocations;
+        start = std::chrono::steady_clock::now();
     }
     return times;
 }

@@ -1,5 +1,6 @@
 // A prepared scene on the GPU with its pipeline and target: render frames, time them, read them back.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "gpu/frame.h"
@@ -41,7 +42,7 @@ struct Renderer {
     FrameQueries queries;
     Buffer color_readback;
     Buffer id_readback;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    std::array<VkCommandBuffer, 2> cmds{};  // render_frames records one while the other renders
     VkFence fence = VK_NULL_HANDLE;
 };
 
@@ -68,8 +69,11 @@ void destroy_renderer(Renderer& renderer);
 // Meshes, the light count and the variant stay as they are. Only while no frame is in flight.
 void update_uniforms(Renderer& renderer);
 
-// Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one. Each frame's
-// time includes culling its back faces on the CPU, as a camera that moves every frame would need.
+// Renders `frames` >= 1 frames, each submitted alone and waited for, and times each one. Each frame is
+// culled on the CPU (as a camera that moves every frame would need) and recorded while the frame
+// before it renders: lavapipe's vertex stage runs on one thread while its rasterisers wait, which
+// leaves a core idle for it. So a frame's time runs from its submission to its fence and includes the
+// next frame's cull and recording; the first frame's includes its own too.
 FrameTimes render_frames(Renderer& renderer, int frames);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
