@@ -9,7 +9,7 @@ rm -rf "$out"
     --shading gouraud,phong --no-charts --out "$out" > "$out.stdout"
 grep -q "wall ms" "$out.stdout" || { echo "no table on stdout"; exit 1; }
 grep -q "bunny against the floor" "$out.stdout" && { echo "floor summary without a bunny"; exit 1; }
-for key in '"machine"' '"target"' '"pipeline_cache"' '"results"' '"floor"' '"ratios"' '"glmark2"' '"wall_ms"' '"gpu_ms"' '"cpu_ms"' '"cpu_cores"' '"threads"' '"median"' '"mean"' '"min"' '"max"' \
+for key in '"machine"' '"target"' '"pipeline_cache"' '"results"' '"floor"' '"ratios"' '"glmark2"' '"wall_ms"' '"gpu_ms"' '"wall_with_queries_ms"' '"cpu_ms"' '"cpu_cores"' '"threads"' '"median"' '"mean"' '"min"' '"max"' \
            '"triangles"' '"pixels"' '"vertex_invocations"' '"sphere-1000"' '"sphere-3000"' '"default-256"' '"empty"' '"fullscreen-quad"'; do
     grep -q "$key" "$out/bench.json" || { echo "bench.json lacks $key"; exit 1; }
 done

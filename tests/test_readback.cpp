@@ -202,6 +202,29 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
     EXPECT_LT(double(vertices_on), 0.8 * double(vertices_off));
 }
 
+// The frames `bench` times carry no queries (render_frames' with_queries off): they draw the same bytes
+// as frames with them, and report no GPU times or invocation counts rather than stale ones.
+TEST_F(GpuTest, FramesWithoutQueriesDrawTheSamePicture) {
+    ASSERT_TRUE(test::gpu().has_statistics);
+    const PreparedScene scene = prepare_scene(default_scene());
+    for (Shading s : kAllShadings) {
+        SCOPED_TRACE(to_string(s));
+        Renderer r = create_renderer(test::gpu(), scene, options_for(s));
+        const FrameTimes with = render_frames(r, 2, true);
+        const Readback a = read_back(r);
+        const FrameTimes without = render_frames(r, 2, false);
+        const Readback b = read_back(r);
+        destroy_renderer(r);
+        EXPECT_EQ(with.gpu_ms.size(), 2u);
+        EXPECT_GT(with.vertex_invocations, 0u);
+        EXPECT_EQ(without.wall_ms.size(), 2u);
+        EXPECT_TRUE(without.gpu_ms.empty());
+        EXPECT_EQ(without.vertex_invocations, 0u);
+        EXPECT_EQ(without.fragment_invocations, 0u);
+        EXPECT_EQ(a.color.pixels, b.color.pixels);
+    }
+}
+
 // Baking the scene into the pipeline (RenderOptions::bake_scene) changes where the shaders read the
 // eye, the lights and the material from, never what they compute: each oracle scene, and one with all
 // eight lights in different colours, gives the same bytes in each variant baked and read from the buffers.

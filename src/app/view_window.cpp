@@ -145,11 +145,11 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
     const Renderer& left = *f.left;
     const VkExtent2D e = w.composite.extent;
     if (!f.picture) {
-        record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), left.queries);
+        record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), &left.queries);
         if (f.edges_left) record_edges(cmd, left.target, left.gpu, left.layout, f.edges_left);
         if (f.right) {
             record_frame(cmd, f.right->target, f.right->gpu, f.right->layout, f.right->pipeline,
-                         glm::vec3(f.right->scene.scene.background), f.right->queries);
+                         glm::vec3(f.right->scene.scene.background), &f.right->queries);
             if (f.edges_right) record_edges(cmd, f.right->target, f.right->gpu, f.right->layout, f.edges_right);
         }
     }

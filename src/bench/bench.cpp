@@ -138,7 +138,7 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
         const double cpu0 = process_cpu_ms();
         const std::vector<ThreadSample> threads0 = sample_threads();
         const auto t1 = std::chrono::steady_clock::now();
-        const FrameTimes t = render_frames(renderer, frames);
+        const FrameTimes t = render_frames(renderer, frames, false);
         const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
         const std::vector<ThreadSample> threads1 = sample_threads();
         const double cpu_ms = process_cpu_ms() - cpu0;
@@ -146,9 +146,11 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
         r.cpu_ms = cpu_ms / frames;
         r.cpu_cores = elapsed_ms > 0 ? cpu_ms / elapsed_ms : 0;
         r.wall_ms = spread(t.wall_ms);
-        r.gpu_ms = spread(t.gpu_ms);
-        r.vertex_invocations = t.vertex_invocations;
-        r.fragment_invocations = t.fragment_invocations;
+        const FrameTimes q = render_frames(renderer, frames, true);
+        r.gpu_ms = spread(q.gpu_ms);
+        r.wall_with_queries_ms = spread(q.wall_ms);
+        r.vertex_invocations = q.vertex_invocations;
+        r.fragment_invocations = q.fragment_invocations;
     } catch (...) {
         destroy_renderer(renderer);
         throw;
@@ -200,6 +202,7 @@ nlohmann::json to_json(const BenchResult& r) {
             {"first_frame_ms", r.first_frame_ms},
             {"wall_ms", s(r.wall_ms)},
             {"gpu_ms", s(r.gpu_ms)},
+            {"wall_with_queries_ms", s(r.wall_with_queries_ms)},
             {"cpu_ms", r.cpu_ms},
             {"cpu_cores", r.cpu_cores},
             {"threads", threads_json(r.threads)},

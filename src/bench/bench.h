@@ -41,7 +41,10 @@ struct BenchResult {
     int warmup = 0, frames = 0;
     double setup_ms = 0;        // create_renderer: pipeline, buffers, target
     double first_frame_ms = 0;  // the first warm-up frame, which carries lavapipe's JIT
-    Spread wall_ms, gpu_ms;
+    // The timed frames carry no queries, as glmark2's carry none; a second series of as many frames
+    // with them gives the GPU times and the invocation counts, and its own wall times, which show
+    // what the queries cost.
+    Spread wall_ms, gpu_ms, wall_with_queries_ms;
     // The process's CPU time (user + system, every thread: lavapipe's queue and rasteriser threads
     // are in it) per timed frame, as glmark2 reports its own with --results cpu; and that time over
     // the timed loop's wall time: how many of the machine's cores the frames kept busy.
@@ -65,7 +68,8 @@ struct BenchPlan {
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan);
 
 // Renders `warmup` untimed frames, then `frames` timed ones, each submitted alone and waited for,
-// into a colour target of `color_format` (kColorFormat8 or kColorFormat).
+// into a colour target of `color_format` (kColorFormat8 or kColorFormat); then `frames` more with the
+// timestamp and statistics queries.
 BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepared, Shading shading, int warmup, int frames,
                       VkFormat color_format);
 

@@ -87,10 +87,13 @@ void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, 
 }
 
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
-                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries) {
-    vkCmdResetQueryPool(cmd, queries.timestamps, 0, 2);
-    if (queries.statistics) vkCmdResetQueryPool(cmd, queries.statistics, 0, 1);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries.timestamps, 0);
+                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries* queries) {
+    const VkQueryPool statistics = queries ? queries->statistics : VK_NULL_HANDLE;
+    if (queries) {
+        vkCmdResetQueryPool(cmd, queries->timestamps, 0, 2);
+        if (statistics) vkCmdResetQueryPool(cmd, statistics, 0, 1);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, queries->timestamps, 0);
+    }
 
     const bool with_ids = target.ids.image != VK_NULL_HANDLE;
     // The previous contents are cleared, so the old layout is UNDEFINED every frame.
@@ -139,14 +142,15 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     // and the end timestamp precedes the layout transitions, because lavapipe waits for its
     // rasterisers at a barrier unless it is a command buffer's first or last command or follows
     // another. The first transition above is such a wait, and keeps the start timestamp ahead of the
-    // geometry. By lavapipe's source, a frame went from five scenes to three (the README's levers).
+    // geometry. By lavapipe's source, a frame went from five scenes to three (the README's levers),
+    // and without the queries it is one.
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBeginRendering(cmd, &rendering);
-    if (queries.statistics) vkCmdBeginQuery(cmd, queries.statistics, 0, 0);
+    if (statistics) vkCmdBeginQuery(cmd, statistics, 0, 0);
     draw_meshes(cmd, target.extent, scene, layout);
-    if (queries.statistics) vkCmdEndQuery(cmd, queries.statistics, 0);
+    if (statistics) vkCmdEndQuery(cmd, statistics, 0);
     vkCmdEndRendering(cmd);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries.timestamps, 1);
+    if (queries) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries->timestamps, 1);
 
     transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -39,8 +39,10 @@ FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 
 // Clears the target to `background`, draws every mesh of `scene` with `pipeline`, and leaves the colour
 // (and ID) image in TRANSFER_SRC_OPTIMAL, ready to be copied to a buffer or blitted to a swapchain.
+// With `queries`, the frame also writes its two timestamps and its statistics there; null leaves them
+// out, which on lavapipe is two scenes fewer (record_frame's comment).
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,
-                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries& queries);
+                  VkPipeline pipeline, const glm::vec3& background, const FrameQueries* queries);
 
 // Inside a rendering pass over `extent`, with the pipeline bound (before the rendering began:
 // record_frame says why): sets the viewport and scissor to it, binds the scene's descriptor set, and

@@ -105,26 +105,27 @@ void update_uniforms(Renderer& r) {
 namespace {
 
 // Culls into half `slot` of the index buffers and records the frame that draws it into cmds[slot].
-void prepare_frame(Renderer& r, int slot) {
+void prepare_frame(Renderer& r, int slot, bool with_queries) {
     if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids, slot);
     VkCommandBuffer cmd = r.cmds[size_t(slot)];
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    record_frame(cmd, r.target, r.gpu, r.layout, r.pipeline, glm::vec3(r.scene.scene.background), r.queries);
+    record_frame(cmd, r.target, r.gpu, r.layout, r.pipeline, glm::vec3(r.scene.scene.background),
+                 with_queries ? &r.queries : nullptr);
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
 } // namespace
 
-FrameTimes render_frames(Renderer& r, int frames) {
+FrameTimes render_frames(Renderer& r, int frames, bool with_queries) {
     const Context& ctx = *r.ctx;
     FrameTimes times;
     times.wall_ms.reserve(size_t(frames));  // no allocation inside the timed loop
     times.gpu_ms.reserve(size_t(frames));
     auto start = std::chrono::steady_clock::now();
-    prepare_frame(r, 0);
+    prepare_frame(r, 0, with_queries);
     for (int f = 0; f < frames; ++f) {
         const int slot = f & 1;
         VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -135,15 +136,17 @@ FrameTimes render_frames(Renderer& r, int frames) {
         VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &submit, r.fence));
         // The next frame's half and command buffer are the ones this frame does not read. It shares
         // the query pool, which it resets when it runs, after this frame's results are read below.
-        if (f + 1 < frames) prepare_frame(r, slot ^ 1);
+        if (f + 1 < frames) prepare_frame(r, slot ^ 1, with_queries);
         VK_CHECK(vkWaitForFences(ctx.device, 1, &r.fence, VK_TRUE, UINT64_MAX));
         VK_CHECK(vkResetFences(ctx.device, 1, &r.fence));
         auto end = std::chrono::steady_clock::now();
-        FrameResults q = read_queries(ctx, r.queries);
         times.wall_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-        times.gpu_ms.push_back(q.gpu_ms);
-        times.vertex_invocations = q.vertex_invocations;
-        times.fragment_invocations = q.fragment_invocations;
+        if (with_queries) {
+            const FrameResults q = read_queries(ctx, r.queries);
+            times.gpu_ms.push_back(q.gpu_ms);
+            times.vertex_invocations = q.vertex_invocations;
+            times.fragment_invocations = q.fragment_invocations;
+        }
         start = std::chrono::steady_clock::now();
     }
     return times;

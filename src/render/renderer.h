@@ -49,8 +49,8 @@ struct Renderer {
 // Per-frame figures; the vectors hold one entry per timed frame.
 struct FrameTimes {
     std::vector<double> wall_ms;  // CPU: recording, submission and the wait for the fence
-    std::vector<double> gpu_ms;   // timestamp queries, top to bottom of the frame
-    uint64_t vertex_invocations = 0;
+    std::vector<double> gpu_ms;   // timestamp queries, top to bottom of the frame; empty without them
+    uint64_t vertex_invocations = 0;  // the last frame's, from its statistics query; 0 without it
     uint64_t fragment_invocations = 0;
 };
 
@@ -73,8 +73,10 @@ void update_uniforms(Renderer& renderer);
 // culled on the CPU (as a camera that moves every frame would need) and recorded while the frame
 // before it renders: lavapipe's vertex stage runs on one thread while its rasterisers wait, which
 // leaves a core idle for it. So a frame's time runs from its submission to its fence and includes the
-// next frame's cull and recording; the first frame's includes its own too.
-FrameTimes render_frames(Renderer& renderer, int frames);
+// next frame's cull and recording; the first frame's includes its own too. Without `with_queries` the
+// frames carry no timestamps or statistics: on lavapipe each costs two scenes more (record_frame), so
+// `bench` times the frames without them, as glmark2's run, and takes the GPU times from a second series.
+FrameTimes render_frames(Renderer& renderer, int frames, bool with_queries = true);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
 
