@@ -48,7 +48,7 @@ struct Renderer {
 
 // Per-frame figures; the vectors hold one entry per timed frame.
 struct FrameTimes {
-    std::vector<double> wall_ms;  // CPU: recording, submission and the wait for the fence
+    std::vector<double> wall_ms;  // CPU: from the submission to the fence (render_frames says what else)
     std::vector<double> gpu_ms;   // timestamp queries, top to bottom of the frame; empty without them
     uint64_t vertex_invocations = 0;  // the last frame's, from its statistics query; 0 without it
     uint64_t fragment_invocations = 0;
