@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "mesh/normals.h"
@@ -34,9 +35,11 @@ GpuMesh upload_mesh(const Context& ctx, const PreparedObject& object, Shading sh
     }
     m.count = uint32_t(m.all_indices.size());
     m.vertices = create_buffer_with(ctx, v.data(), v.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    std::vector<uint32_t> halves(m.all_indices);
-    halves.insert(halves.end(), m.all_indices.begin(), m.all_indices.end());
-    m.indices = create_buffer_with(ctx, halves.data(), halves.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    // Both halves (GpuMesh::indices) start with every triangle, copied straight into the mapped buffer.
+    const size_t index_bytes = m.all_indices.size() * sizeof(uint32_t);
+    m.indices = create_buffer(ctx, 2 * index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    for (int half = 0; half < 2; ++half)
+        std::memcpy(static_cast<char*>(m.indices.mapped) + half * index_bytes, m.all_indices.data(), index_bytes);
     m.faces = face_planes(mesh.positions, mesh.indices);
     m.drawn_triangles.resize(m.all_indices.size() / 3);
     std::iota(m.drawn_triangles.begin(), m.drawn_triangles.end(), 0u);
