@@ -39,6 +39,9 @@ cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
 set_tests_properties(cli.bench_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+# tools/bench_chart.py: its fits against series with known slopes and exponents, and the whole script.
+add_test(NAME cli.bench_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_chart.py ${OUT}/bench-chart)
+set_tests_properties(cli.bench_chart PROPERTIES LABELS cli)
 # Every group that draws the bunny checks its file before measuring anything.
 cli_test(bench_missing_bunny 2 "no_such_bunny.obj: cannot read file (install glmark2-data, or pass --bunny)"
          bench --groups bake-off --bunny ${SCENES}/no_such_bunny.obj --out ${OUT}/bench-bad)
