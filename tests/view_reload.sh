@@ -7,31 +7,39 @@
 # good pipeline kept drawing.
 set -u
 shadelab=$1; compare=$2; shaders=$3; out=$4
-dir=$(mktemp -d); err="$out/view-reload.stderr"
-cp "$shaders"/* "$dir"/
+# The watched folder holds the shaders alone: any other file written there would be a change too. The
+# good copy and the mend's new file sit beside it, on the same file system, so the mend is one rename.
+root=$(mktemp -d); dir="$root/shaders"; err="$out/view-reload.stderr"
+mkdir "$dir" && cp "$shaders"/* "$dir"/
+: >"$err"  # before the viewer starts: wait_for must never grep a file that is not there yet (below)
 "$shadelab" view --hide-ui --size 96x96 --frames 100000 --shaders "$dir" --screenshot "$out/view-reload.png" 2>"$err" &
 vpid=$!
-cleanup() { kill "$vpid" 2>/dev/null; rm -rf "$dir"; }
+cleanup() { kill "$vpid" 2>/dev/null; rm -rf "$root"; }
 trap cleanup EXIT
-# wait_for TEXT: until the viewer's stderr holds TEXT N times (N = $2, default 1), 45 s at most. The
-# viewer polls every 0.25 s, between frames. Once, with an ASan build and three other view tests on
-# the same 2 cores, the first error did not come within an earlier limit of 20 s; six busy loops beside
-# it do not slow it past 6 s, so the cause is not known, and the wider limit only tells a slow machine
-# from a hang.
+# wait_for TEXT: until the viewer's stderr holds TEXT N times (N = $2, default 1), 45 s at most (the
+# viewer polls every 0.25 s, between frames; the limit only tells a slow machine from a hang). A count
+# that cannot be read is 0. This test used to fail now and then with four view tests on 2 cores: the
+# viewer's stderr did not exist yet when the first grep ran, `[ "" -lt 1 ]` failed, the loop ended as
+# if "watching" had been seen, and the shader was broken before the viewer took its first look at the
+# folder, so it never saw a change.
 wait_for() {
   i=0
-  while [ "$(grep -c -F -- "$1" "$err")" -lt "${2:-1}" ]; do
+  while :; do
+    n=$(grep -c -F -- "$1" "$err" 2>/dev/null)
+    [ "${n:-0}" -ge "${2:-1}" ] && return 0
     kill -0 "$vpid" 2>/dev/null || { echo "viewer exited early"; cat "$err"; exit 1; }
     [ $i -lt 900 ] || { echo "timed out waiting for: $1"; cat "$err"; exit 1; }
     sleep 0.05; i=$((i + 1))
   done
 }
 wait_for "watching"
-cp "$dir/lighting.glsl" "$dir/lighting.good"
+cp "$dir/lighting.glsl" "$root/lighting.good"
 printf '\nthis is not GLSL;\n' >>"$dir/lighting.glsl"
 wait_for "shader error" 1
 grep -q "lighting.glsl" "$err" || { echo "the error does not name lighting.glsl"; cat "$err"; exit 1; }
-cp "$dir/lighting.good" "$dir/lighting.glsl"
+# Mended by a rename, in one step: a copy over the file could be read half written, an error that
+# would count as the second one below before the second break was made.
+cp "$root/lighting.good" "$root/lighting.new" && mv "$root/lighting.new" "$dir/lighting.glsl"
 wait_for "shaders reloaded" 1
 printf '\nvec3 broken(\n' >>"$dir/lighting.glsl"
 wait_for "shader error" 2
