@@ -41,7 +41,7 @@ def linear_fit(xs, ys):
 
 
 def power_fit(xs, ys):
-    """ms = a + b*x^k with a >= 0 and b > 0, fitted by least squares in relative error (each point weighs
+    """ms = a + b*x^k with a >= 0, fitted by least squares in relative error (each point weighs
     as it does on log axes, so the largest frame does not outweigh the rest). For a given k the best a
     and b are a weighted linear fit; k is found by a scan and then a golden-section search, over 0.05..3.
     Returns a, b, k and the rms relative residual, or None for fewer than four points (three
