@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/resources.h"
+#include "gpu/scene_gpu.h"
 #include "gpu_test_env.h"
 #include "oracle_check.h"
 #include "render/renderer.h"
@@ -200,6 +202,31 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
         }
     }
     EXPECT_LT(double(vertices_on), 0.8 * double(vertices_off));
+}
+
+// A frame draws the half of each index buffer that the last cull wrote and pointed `first` at. With a
+// fixed camera both halves hold the same triangles, so the test above cannot tell them apart: here half
+// 0 is culled for a camera behind the sphere and half 1 for the scene's own. A draw that read half 0
+// (or ignored `first`) would draw the hemisphere that faces away, which depth and culling then hide.
+TEST_F(GpuTest, AFrameDrawsTheHalfItsLastCullWrote) {
+    const PreparedScene scene = prepare_scene(default_scene());
+    PreparedScene behind = scene;
+    Camera& c = behind.scene.camera;
+    c.eye = c.target - (c.eye - c.target);
+    for (Shading s : kAllShadings) {
+        SCOPED_TRACE(to_string(s));
+        Renderer r = create_renderer(test::gpu(), scene, options_for(s));
+        render_frames(r, 1);
+        const Readback expected = read_back(r);
+        cull_back_faces(r.gpu, behind, false, 0);
+        cull_back_faces(r.gpu, scene, false, 1);
+        immediate_submit(*r.ctx, [&](VkCommandBuffer cmd) {
+            record_frame(cmd, r.target, r.gpu, r.layout, r.pipeline, glm::vec3(scene.scene.background), nullptr);
+        });
+        const Readback got = read_back(r);
+        destroy_renderer(r);
+        EXPECT_EQ(got.color.pixels, expected.color.pixels);
+    }
 }
 
 // The frames `bench` times carry no queries (render_frames' with_queries off): they draw the same bytes
