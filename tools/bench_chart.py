@@ -49,12 +49,12 @@ def power_fit(xs, ys):
     if len(xs) < 4:
         return None
     w = [1.0 / (y * y) for y in ys]
+    sw = sum(w)
+    my = sum(wi * y for wi, y in zip(w, ys)) / sw
 
     def fit(k):
         zs = [x ** k for x in xs]
-        sw = sum(w)
         mz = sum(wi * z for wi, z in zip(w, zs)) / sw
-        my = sum(wi * y for wi, y in zip(w, ys)) / sw
         szz = sum(wi * (z - mz) ** 2 for wi, z in zip(w, zs))
         b = sum(wi * (z - mz) * (y - my) for wi, z, y in zip(w, zs, ys)) / szz
         a = my - b * mz
