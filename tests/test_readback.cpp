@@ -207,7 +207,8 @@ TEST_F(GpuTest, CullingOnTheCpuChangesTheWorkNotThePicture) {
 // A frame draws the half of each index buffer that the last cull wrote and pointed `first` at. With a
 // fixed camera both halves hold the same triangles, so the test above cannot tell them apart: here half
 // 0 is culled for a camera behind the sphere and half 1 for the scene's own. A draw that read half 0
-// (or ignored `first`) would draw the hemisphere that faces away, which depth and culling then hide.
+// (or ignored `first`) would send only the hemisphere that faces away, which lavapipe's own culling
+// drops, and the sphere's visible side would be missing.
 TEST_F(GpuTest, AFrameDrawsTheHalfItsLastCullWrote) {
     const PreparedScene scene = prepare_scene(default_scene());
     PreparedScene behind = scene;
