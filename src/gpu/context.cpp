@@ -105,6 +105,20 @@ VkPhysicalDevice pick_device(VkInstance instance, const std::string& wanted, uin
     return chosen;
 }
 
+
+// A driver may accept an image or buffer and then fail to back it (lavapipe allocates at most 2 GiB
+// at once), so the limit is read up front and a too-large --size is refused by name instead.
+VkDeviceSize largest_allocation(VkPhysicalDevice physical, const VkPhysicalDeviceMemoryProperties& memory) {
+    VkPhysicalDeviceVulkan13Properties v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+    VkPhysicalDeviceVulkan11Properties v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    v11.pNext = &v13;
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &v11;
+    vkGetPhysicalDeviceProperties2(physical, &props);
+    VkDeviceSize heap = 0;
+    for (uint32_t i = 0; i < memory.memoryHeapCount; ++i) heap = std::max(heap, memory.memoryHeaps[i].size);
+    return std::min({heap, v11.maxMemoryAllocationSize, v13.maxBufferSize});
+}
 } // namespace
 
 int validation_message_count() { return g_validation_messages.load(); }
@@ -164,6 +178,7 @@ Context create_context(const ContextOptions& options) {
         ctx.physical = pick_device(ctx.instance, options.device, ctx.queue_family);
         vkGetPhysicalDeviceProperties(ctx.physical, &ctx.properties);
         vkGetPhysicalDeviceMemoryProperties(ctx.physical, &ctx.memory);
+        ctx.max_allocation = largest_allocation(ctx.physical, ctx.memory);
 
         VkPhysicalDeviceFeatures supported{};
         vkGetPhysicalDeviceFeatures(ctx.physical, &supported);

@@ -25,6 +25,9 @@ struct Context {
     VkCommandPool command_pool = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory{};
+    // The largest single image or buffer the device can back: the least of its largest heap,
+    // maxMemoryAllocationSize and maxBufferSize. Render targets are checked against it before they exist.
+    VkDeviceSize max_allocation = 0;
     bool has_primitive_id = false;  // geometryShader: gl_PrimitiveID in fragment shaders
     bool has_statistics = false;    // pipelineStatisticsQuery
 };

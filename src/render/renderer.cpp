@@ -31,6 +31,13 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     if (options.width == 0 || options.height == 0 || options.width > limit || options.height > limit)
         throw InputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
                          ": each side must be between 1 and " + std::to_string(limit) + " on this device");
+    // The colour target and its readback buffer are the largest allocations (16 bytes a pixel in float).
+    const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
+    const VkDeviceSize largest = VkDeviceSize(options.width) * options.height * std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0);
+    if (largest > ctx.max_allocation)
+        throw InputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) + ": its colour target needs " +
+                         std::to_string(largest >> 20) + " MiB in one allocation, and this device allows at most " +
+                         std::to_string(ctx.max_allocation >> 20) + " MiB");
     if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
         throw InputError("at most " + std::to_string(SHADELAB_MAX_LIGHTS) + " lights are supported");
 
@@ -49,7 +56,6 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
         r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
         r.queries = create_queries(ctx);
         const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
-        const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
         r.color_readback = create_buffer(ctx, pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
