@@ -22,6 +22,8 @@ cli_test(unknown_shading 2 "--shading toon: unknown shading" render --shading to
 cli_test(zero_size 2 "--size 0x0" render --size 0x0)
 cli_test(bad_size 2 "--size big" render --size big)
 cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
+# Within maxImageDimension2D, but 4 GiB of float colour target: refused by name before Vulkan is asked.
+cli_test(too_large_target 2 "--size 16384x16384: its colour target needs 4096 MiB" render --size 16384x16384)
 cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7" render --device 7)
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
@@ -35,6 +37,12 @@ set_tests_properties(cli.compare_trimmed_sweep PROPERTIES ENVIRONMENT "${SHADELA
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
+# A list of only commas once reached max_element of an empty vector, and crashed.
+cli_test(compare_no_levels 2 "--tessellations ,: no level given" compare --tessellations , --out ${OUT}/compare-bad)
+cli_test(compare_level_twice 2 "--tessellations 8: named twice" compare --tessellations 8,16,8 --out ${OUT}/compare-bad)
+cli_test(compare_variant_twice 2 "--shading/--variant phong: named twice" compare --shading flat,phong,phong --out ${OUT}/compare-bad)
+cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
+cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
@@ -46,6 +54,7 @@ set_tests_properties(cli.bench_chart PROPERTIES LABELS cli)
 cli_test(bench_missing_bunny 2 "no_such_bunny.obj: cannot read file (install glmark2-data, or pass --bunny)"
          bench --groups bake-off --bunny ${SCENES}/no_such_bunny.obj --out ${OUT}/bench-bad)
 cli_test(bench_unknown_group 2 "--groups teapot: unknown group" bench --groups teapot --out ${OUT}/bench-bad)
+cli_test(bench_no_group 2 "--groups: no group given" bench --groups , --out ${OUT}/bench-bad)
 # tools/cold_start.py: one run of each, the three medians printed; never a speed.
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli

@@ -17,6 +17,7 @@
 #include "gpu/pipelines.h"
 #include "render/renderer.h"  // median
 #include "util/error.h"
+#include "util/folders.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -107,9 +108,7 @@ int run_bench_command(const BenchArgs& a) {
     if (plan.shadings.empty()) throw InputError("--shading: no variant given");
     const std::vector<BenchScene> scenes = bench_scenes(plan);
     const std::filesystem::path out(a.out);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec) throw InputError(a.out + ": cannot create folder (" + ec.message() + ")");
+    make_folder(out);
 
     // SHADELAB_VALIDATION=1 (as in the tests) adds the validation layer; it slows every frame, so the
     // figures of such a run are not the ones to quote.

@@ -1,5 +1,7 @@
 #include "app/compare_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
+#include "util/folders.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -23,7 +26,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
     cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
-    cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->capture_default_str();
     cmd->add_option("--sweep-light", a.sweep_light, "Light-arc steps for the stability sweep (0: none)")->check(CLI::Range(0, 100000))->capture_default_str();
     cmd->add_option("--variant", a.variants, "A user GLSL fragment shader to add to the sweep (repeatable)");
     cmd->add_option("--shard", a.shard, "i/n: run every n-th configuration, starting at i (0-based)");
@@ -68,6 +71,12 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         out.push_back(v);
     }
     if (out.empty()) throw InputError("--shading: no variants to sweep");
+    // Rows, images and the recommendation are keyed by the variant's name, so two of one name would
+    // overwrite each other's results.
+    for (size_t i = 0; i < out.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (out[i].name == out[j].name)
+                throw InputError("--shading/--variant " + out[i].name + ": named twice (a --variant takes its file's name)");
     return out;
 }
 
@@ -78,8 +87,10 @@ std::vector<int> parse_levels(const std::string& text) {
         char* end = nullptr;
         const long v = std::strtol(item.c_str(), &end, 10);
         if (*end != 0 || v < 3 || v > 4096) throw InputError("--tessellations " + item + ": expected integers from 3 to 4096");
+        if (std::find(out.begin(), out.end(), int(v)) != out.end()) throw InputError("--tessellations " + item + ": named twice");
         out.push_back(int(v));
     }
+    if (out.empty()) throw InputError("--tessellations " + text + ": no level given");
     return out;
 }
 
@@ -133,7 +144,7 @@ std::string image_name(const std::string& scene, const std::string& what) { retu
 
 int run_merge(const CompareArgs& a) {
     const std::filesystem::path out(a.out);
-    std::filesystem::create_directories(out / "images");
+    make_folder(out / "images");
     std::vector<Row> rows;
     nlohmann::json doc, all_rows = nlohmann::json::array();
     for (const std::string& dir : a.merge) {
@@ -169,6 +180,9 @@ int run_merge(const CompareArgs& a) {
 } // namespace
 
 int run_compare(const CompareArgs& a) {
+    // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
+    if (!(a.target_error > 0) || !std::isfinite(a.target_error))
+        throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
     if (!a.merge.empty()) return run_merge(a);
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
@@ -179,7 +193,7 @@ int run_compare(const CompareArgs& a) {
     int shard = 0, shards = 1;
     parse_shard(a.shard, shard, shards);
     const std::filesystem::path out(a.out);
-    std::filesystem::create_directories(out / "images");
+    make_folder(out / "images");
     std::vector<SweepScene> scenes;
     if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
     for (const std::string& s : a.scenes) scenes.push_back(load_sweep_scene(s));

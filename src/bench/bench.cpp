@@ -65,6 +65,7 @@ Spread spread(const std::vector<double>& v) {
 }
 
 std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
+    if (plan.groups.empty()) throw InputError("--groups: no group given (" + join(kBenchGroups, ", ") + ")");
     for (const std::string& g : plan.groups)
         if (std::find(kBenchGroups.begin(), kBenchGroups.end(), g) == kBenchGroups.end())
             throw InputError("--groups " + g + ": unknown group (" + join(kBenchGroups, ", ") + ")");
