@@ -168,7 +168,35 @@ TEST(Obj, NonFiniteOrMalformedNumbersAreErrors) {
 TEST(Obj, ShortFacesAndEmptyFilesAreErrors) {
     expect_error("two_vertex_face.obj", "two_vertex_face.obj:5: face needs at least 3 vertices, has 2");
     expect_error("no_faces.obj", "no triangles");
-    expect_error("zero_index.obj", "line 4");  // tinyobjloader's own message
+    expect_error("zero_index.obj", "zero_index.obj:4: face corner '0' has index 0");
+}
+
+// The message parse_obj gives for `text`, read as if from a file named "t.obj".
+std::string parse_error(const std::string& text) {
+    try {
+        parse_obj(text, "t.obj");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "parsed, but should not: " << text;
+    return "";
+}
+
+// Each of these once loaded as a triangle of other vertices than the file names: tinyobjloader reads
+// "1a" as 1, wraps 2^32 + 3 to 3, and leaves an out-of-range texture coordinate alone.
+TEST(Obj, FaceCornersThatAreNotIndicesAreErrors) {
+    const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n";
+    EXPECT_EQ(parse_error(v + "f 1a 2 3\n"), "t.obj:5: face corner '1a' is not made of integers");
+    EXPECT_EQ(parse_error(v + "f 1 2 4294967299\n"), "t.obj:5: face corner '4294967299' has an index too large for any file");
+    EXPECT_EQ(parse_error(v + "f 1 2 -4294967295\n"), "t.obj:5: face corner '-4294967295' has an index too large for any file");
+    EXPECT_EQ(parse_error(v + "f /1 2 3\n"), "t.obj:5: face corner '/1' has no vertex index");
+    EXPECT_EQ(parse_error(v + "f 1/1/1/1 2 3\n"), "t.obj:5: face corner '1/1/1/1' has more than three indices (v/vt/vn)");
+    EXPECT_EQ(parse_error(v + "f 1// 2 3\n"), "t.obj:5: face corner '1//' has an empty normal index");
+    EXPECT_EQ(parse_error(v + "f 1/1 2/1 3/2\n"),
+              "t.obj:5: texture coordinate index out of range in '3/2' (the file has 1 texture coordinate)");
+    // The forms that are right still load, relative indices and an empty texture slot included.
+    EXPECT_EQ(parse_obj(v + "f 1/1 2/-1 -1/1\n", "t.obj").triangle_count(), 1u);
+    EXPECT_EQ(parse_obj(v + "vn 0 0 1\nf 1//1 2/1/1 3//-1\n", "t.obj").normals.size(), 3u);
 }
 
 TEST(Obj, MissingFileOrDirectoryIsAnError) {

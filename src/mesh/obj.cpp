@@ -8,6 +8,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -133,6 +134,34 @@ void check_coordinates(const std::string& name, size_t line, std::string_view re
     }
 }
 
+// Checks one corner of a face as written: "v", "v/vt", "v//vn" or "v/vt/vn", each a non-zero integer
+// that fits an int. tinyobjloader reads "1a" as 1, wraps 4294967299 to 3, and reports 0 with a message
+// of its own without the line; each of those would draw a wrong picture or say less than this does.
+void check_corner(const std::string& where, std::string_view corner) {
+    const std::string shown(corner.substr(0, 32));
+    const auto bad = [&](const std::string& why) { fail(where, "face corner '" + shown + "' " + why); };
+    std::string_view rest = corner;
+    for (int part = 0;; ++part) {
+        const size_t slash = rest.find('/');
+        const std::string_view index = rest.substr(0, slash);
+        if (part > 2) bad("has more than three indices (v/vt/vn)");
+        if (index.empty() && part != 1) bad(part == 0 ? "has no vertex index" : "has an empty normal index");
+        if (!index.empty()) {
+            const std::string text(index);
+            char* end = nullptr;
+            errno = 0;
+            const long long value = std::strtoll(text.c_str(), &end, 10);
+            if (end != text.c_str() + text.size() || !std::isdigit(static_cast<unsigned char>(text.back())))
+                bad("is not made of integers");
+            if (value == 0) bad("has index 0 (OBJ indices start at 1; negative ones count back)");
+            if (errno == ERANGE || value > std::numeric_limits<int>::max() || value < -std::numeric_limits<int>::max())
+                bad("has an index too large for any file");
+        }
+        if (slash == std::string_view::npos) break;
+        rest.remove_prefix(slash + 1);
+    }
+}
+
 struct FaceLine {
     size_t line;
     std::string_view corners;  // the text after "f", for the corner counts and for messages
@@ -163,6 +192,8 @@ std::vector<FaceLine> scan(const std::string& name, const std::string& text) {
             if (count < 3) {
                 fail(at_line(name, number), "face needs at least 3 vertices, has " + std::to_string(count));
             }
+            std::string_view corners = line.substr(2);
+            for (std::string_view c = next_word(corners); !c.empty(); c = next_word(corners)) check_corner(at_line(name, number), c);
             faces.push_back({number, line.substr(2), count});
         }
     });
@@ -255,6 +286,7 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
 
     const int position_count = static_cast<int>(attrib.vertices.size() / 3);
     const int normal_count = static_cast<int>(attrib.normals.size() / 3);
+    const int texcoord_count = static_cast<int>(attrib.texcoords.size() / 2);
     bool has_normals = true;
     size_t next = 0;
     for (const FaceLine& face : face_lines) {
@@ -262,7 +294,7 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
             const tinyobj::index_t& corner = corners[next];
             const auto out_of_range = [&](const char* what, int count, const char* plural) {
                 fail(at_line(name, face.line), std::string(what) + " index out of range in '" + written_corner(face, k) +
-                                                   "' (the file has " + std::to_string(count) + " " + plural + ")");
+                                                   "' (the file has " + std::to_string(count) + " " + (count == 1 ? what : plural) + ")");
             };
             if (corner.vertex_index < 0 || corner.vertex_index >= position_count) {
                 out_of_range("vertex", position_count, "vertices");
@@ -273,6 +305,10 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
                 out_of_range("normal", normal_count, "normals");
             }
             if (corner.normal_index < 0) has_normals = false;
+            // Texture coordinates are not used, but one that points nowhere still marks a broken file.
+            if (corner.texcoord_index < -1 || corner.texcoord_index >= texcoord_count) {
+                out_of_range("texture coordinate", texcoord_count, "texture coordinates");
+            }
         }
     }
 
