@@ -25,7 +25,10 @@ cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
 # Within maxImageDimension2D, but 4 GiB of float colour target: refused by name before Vulkan is asked.
 cli_test(too_large_target 2 "--size 16384x16384: its colour target needs 4096 MiB" render --size 16384x16384)
 cli_test(unknown_flag 2 "--fast" render --fast)
-cli_test(no_such_device 1 "--device 7" render --device 7)
+cli_test(no_such_device 1 "--device 7: no such Vulkan device index (indices run from 0 to" render --device 7)
+# Once std::stoul's out_of_range, reported as an internal error.
+cli_test(device_index_overflow 1 "no such Vulkan device index" render --device 99999999999999999999)
+cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, bench)" rneder)
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
 
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})

@@ -29,7 +29,11 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        // CLI11 says only "A subcommand is required" for a misspelt one.
+        if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
+            std::fprintf(stderr, "shadelab: %s: unknown command (render, compare, view, bench)\n", argv[1]);
+        else
+            std::fprintf(stderr, "shadelab: %s\n", e.what());
         return 2;
     }
     try {

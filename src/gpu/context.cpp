@@ -87,9 +87,11 @@ VkPhysicalDevice pick_device(VkInstance instance, const std::string& wanted, uin
                 if (usable(d)) { chosen = d; break; }
         if (!chosen) throw EnvironmentError("no Vulkan 1.3 device with a graphics queue found");
     } else if (std::all_of(wanted.begin(), wanted.end(), [](unsigned char c) { return std::isdigit(c); })) {
-        size_t index = std::stoul(wanted);
+        // No more than 9 digits, so that stoul cannot overflow on a long run of them.
+        const size_t index = wanted.size() > 9 ? devices.size() : std::stoul(wanted);
         if (index >= devices.size())
-            throw EnvironmentError("--device " + wanted + ": there are only " + std::to_string(devices.size()) + " Vulkan devices");
+            throw EnvironmentError("--device " + wanted + ": no such Vulkan device index (indices run from 0 to " +
+                                   std::to_string(devices.size() - 1) + ")");
         chosen = devices[index];
     } else {
         for (VkPhysicalDevice d : devices)
