@@ -27,4 +27,10 @@ ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 [ $(($(wc -l <"$out/s0/results.csv") - 1)) = 3 ] || fail "shard 0 should have 3 rows"
 "$shadelab" compare --merge "$out/s0" "$out/s1" --out "$out/merged" --no-charts >/dev/null || fail "merge"
 [ $(($(wc -l <"$out/merged/results.csv") - 1)) = 6 ] || fail "merged should have 6 rows"
+# A shard named twice, or a shard of another sweep, is refused rather than joined.
+"$shadelab" compare --merge "$out/s0" "$out/s0" --out "$out/twice" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "is also in $out/s0/results.json" "$out.log" || { cat "$out.log"; fail "a shard merged twice"; }
+"$shadelab" compare "$scene" --shading gouraud,phong --tessellations 8,16 --size 32x32 --frames 1 --sweep-light 0 --quiet --shard 1/2 --out "$out/s1-32" --no-charts >/dev/null || fail "shard 1 at 32x32"
+"$shadelab" compare --merge "$out/s0" "$out/s1-32" --out "$out/mixed" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "its width is 32, but" "$out.log" || { cat "$out.log"; fail "shards of two sweeps merged"; }
 echo ok

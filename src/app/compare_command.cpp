@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "app/render_command.h"
 #include "app/tool_script.h"
@@ -147,6 +148,10 @@ int run_merge(const CompareArgs& a) {
     make_folder(out / "images");
     std::vector<Row> rows;
     nlohmann::json doc, all_rows = nlohmann::json::array();
+    // Which file each configuration came from: a shard named twice, or shards of two different
+    // sweeps, would otherwise be joined into one report without a word.
+    std::map<std::tuple<std::string, std::string, int>, std::string> source;
+    std::string first_file;
     for (const std::string& dir : a.merge) {
         const std::filesystem::path file = std::filesystem::path(dir) / "results.json";
         std::ifstream in(file);
@@ -157,11 +162,23 @@ int run_merge(const CompareArgs& a) {
         } catch (const nlohmann::json::exception& e) {
             throw InputError(file.string() + ": " + e.what());
         }
-        if (doc.is_null()) doc = shard;
+        if (doc.is_null()) {
+            doc = shard;
+            first_file = file.string();
+        }
+        for (const char* key : {"width", "height", "frames", "tessellations", "device"})
+            if (shard.value(key, nlohmann::json()) != doc.value(key, nlohmann::json()))
+                throw InputError(file.string() + ": its " + key + " is " + shard.value(key, nlohmann::json()).dump() + ", but " +
+                                 first_file + "'s is " + doc.value(key, nlohmann::json()).dump() + ": shards must come from one sweep");
         if (shard.contains("stability") && !shard["stability"].empty()) doc["stability"] = shard["stability"];
         if (shard.contains("references")) doc["references"].merge_patch(shard["references"]);
         for (const nlohmann::json& j : shard.at("rows")) {
             rows.push_back(row_from_json(j, file.string()));
+            const Row& r = rows.back();
+            const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation), file.string());
+            if (!added)
+                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at tessellation " + std::to_string(r.tessellation) +
+                                 " is also in " + it->second + " (a shard named twice?)");
             all_rows.push_back(j);
         }
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
