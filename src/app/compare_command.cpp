@@ -166,7 +166,7 @@ int run_merge(const CompareArgs& a) {
             doc = shard;
             first_file = file.string();
         }
-        for (const char* key : {"width", "height", "frames", "tessellations", "device"})
+        for (const char* key : {"width", "height", "tessellations"})
             if (shard.value(key, nlohmann::json()) != doc.value(key, nlohmann::json()))
                 throw InputError(file.string() + ": its " + key + " is " + shard.value(key, nlohmann::json()).dump() + ", but " +
                                  first_file + "'s is " + doc.value(key, nlohmann::json()).dump() + ": shards must come from one sweep");
