@@ -70,3 +70,9 @@ view_input_test(drag_light view_light.json "\"position\": [0.5, 0.2, 1.6]" 350:1
 # The split divider dragged from the middle (x 240) to x 400: between them the left variant (the
 # saved scene's) now shows. The scene does not change, so no text has to go.
 view_input_test(drag_divider view_input.json "(nothing)" 300:40:90:300 --split=flat drag 1 240 200 400 200)
+# A window larger than the device can draw is refused by name before it opens: X11 would have taken
+# 100000 mod 65536 and the swapchain would have gone past the device's limits.
+add_test(NAME view.too_large_window
+         COMMAND ${CLI_EXPECT} 2 "--size 100000x10: each side must be between 1 and"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh $<TARGET_FILE:shadelab> view --size 100000x10 --frames 1)
+set_tests_properties(view.too_large_window PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)

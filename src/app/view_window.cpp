@@ -53,14 +53,17 @@ ViewWindow create_view_window(uint32_t width, uint32_t height, const std::string
     ViewWindow w;
     try {
         if (!glfwVulkanSupported()) throw EnvironmentError("GLFW finds no Vulkan loader for windows");
-        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-        w.window = glfwCreateWindow(int(width), int(height), "shadelab view", nullptr, nullptr);
-        if (!w.window) throw EnvironmentError("no display: cannot open a window (set DISPLAY or use shadelab render)");
-
         uint32_t count = 0;
         const char** names = glfwGetRequiredInstanceExtensions(&count);
         ContextOptions options{device, validation, {names, names + count}, {VK_KHR_SWAPCHAIN_EXTENSION_NAME}};
         w.ctx = create_context(options);
+        // Before the window: X11 takes a side mod 65536, so a window of 100000 would come up 34464 wide,
+        // and its swapchain past the device's limits. The window draws through a float target.
+        check_target_size(w.ctx, width, height, sizeof(glm::vec4));
+
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        w.window = glfwCreateWindow(int(width), int(height), "shadelab view", nullptr, nullptr);
+        if (!w.window) throw EnvironmentError("no display: cannot open a window (set DISPLAY or use shadelab render)");
         require_format(w.ctx, kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT, "blit from its float render target");
         require_format(w.ctx, kCompositeFormat,
                        VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,

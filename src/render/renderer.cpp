@@ -26,18 +26,22 @@ SceneConstants scene_constants(const Renderer& r) {
 
 } // namespace
 
+void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDeviceSize bytes_per_pixel) {
+    const std::string size = "--size " + std::to_string(width) + "x" + std::to_string(height);
+    const uint32_t limit = std::min(ctx.properties.limits.maxImageDimension2D,
+                                    std::min(ctx.properties.limits.maxFramebufferWidth, ctx.properties.limits.maxFramebufferHeight));
+    if (width == 0 || height == 0 || width > limit || height > limit)
+        throw InputError(size + ": each side must be between 1 and " + std::to_string(limit) + " on this device");
+    const VkDeviceSize largest = VkDeviceSize(width) * height * bytes_per_pixel;
+    if (largest > ctx.max_allocation)
+        throw InputError(size + ": its colour target needs " + std::to_string(largest >> 20) +
+                         " MiB in one allocation, and this device allows at most " + std::to_string(ctx.max_allocation >> 20) + " MiB");
+}
+
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
-    const uint32_t limit = ctx.properties.limits.maxImageDimension2D;
-    if (options.width == 0 || options.height == 0 || options.width > limit || options.height > limit)
-        throw InputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
-                         ": each side must be between 1 and " + std::to_string(limit) + " on this device");
     // The colour target and its readback buffer are the largest allocations (16 bytes a pixel in float).
     const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
-    const VkDeviceSize largest = VkDeviceSize(options.width) * options.height * std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0);
-    if (largest > ctx.max_allocation)
-        throw InputError("--size " + std::to_string(options.width) + "x" + std::to_string(options.height) + ": its colour target needs " +
-                         std::to_string(largest >> 20) + " MiB in one allocation, and this device allows at most " +
-                         std::to_string(ctx.max_allocation >> 20) + " MiB");
+    check_target_size(ctx, options.width, options.height, std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0));
     if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
         throw InputError("at most " + std::to_string(SHADELAB_MAX_LIGHTS) + " lights are supported");
 

@@ -59,6 +59,10 @@ struct Readback {
     std::vector<glm::uvec2> ids;    // per pixel (object + 1, the mesh's triangle); empty without write_ids
 };
 
+// An InputError naming --size unless a target of that size fits the device: each side within its image
+// and framebuffer limits, and width * height * bytes_per_pixel within one allocation.
+void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDeviceSize bytes_per_pixel);
+
 // Checks the size against the device's limits (InputError) and builds everything (EnvironmentError).
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options);
 void destroy_renderer(Renderer& renderer);
