@@ -76,3 +76,10 @@ add_test(NAME view.too_large_window
          COMMAND ${CLI_EXPECT} 2 "--size 100000x10: each side must be between 1 and"
                  ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh $<TARGET_FILE:shadelab> view --size 100000x10 --frames 1)
 set_tests_properties(view.too_large_window PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+# --shaders names a folder to hot-reload from; one that is no folder, or lacks the lighting model, is
+# refused before any window opens.
+add_test(NAME view.shaders_not_a_folder COMMAND ${CLI_EXPECT} 2 "--shaders ${CMAKE_SOURCE_DIR}/README.md: not a folder"
+                 $<TARGET_FILE:shadelab> view --shaders ${CMAKE_SOURCE_DIR}/README.md --frames 1)
+add_test(NAME view.shaders_without_lighting COMMAND ${CLI_EXPECT} 2 "scenes: no lighting.glsl there"
+                 $<TARGET_FILE:shadelab> view --shaders ${CMAKE_SOURCE_DIR}/scenes --frames 1)
+set_tests_properties(view.shaders_not_a_folder view.shaders_without_lighting PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view)

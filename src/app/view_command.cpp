@@ -154,6 +154,9 @@ int run_view(const ViewArgs& a) {
         if (!a.shaders.empty()) throw InputError("--shaders " + a.shaders + ": not a folder");
         st.shader_dir.clear();  // an installed binary without its source tree: nothing to watch
     }
+    // A folder without the lighting model would be watched for edits that can never compile.
+    if (!a.shaders.empty() && !fs::is_regular_file(st.shader_dir / "lighting.glsl", ec))
+        throw InputError("--shaders " + a.shaders + ": no lighting.glsl there (give a copy of the source tree's shaders/)");
     if (!st.shader_dir.empty()) reload.watch = watch_shaders(st.shader_dir);
     if (a.term == "ambient") st.terms = SHADELAB_TERM_AMBIENT;
     if (a.term == "diffuse") st.terms = SHADELAB_TERM_DIFFUSE;
