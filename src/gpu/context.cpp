@@ -107,7 +107,6 @@ VkPhysicalDevice pick_device(VkInstance instance, const std::string& wanted, uin
     return chosen;
 }
 
-
 // A driver may accept an image or buffer and then fail to back it (lavapipe allocates at most 2 GiB
 // at once), so the limit is read up front and a too-large --size is refused by name instead.
 VkDeviceSize largest_allocation(VkPhysicalDevice physical, const VkPhysicalDeviceMemoryProperties& memory) {
@@ -121,6 +120,7 @@ VkDeviceSize largest_allocation(VkPhysicalDevice physical, const VkPhysicalDevic
     for (uint32_t i = 0; i < memory.memoryHeapCount; ++i) heap = std::max(heap, memory.memoryHeaps[i].size);
     return std::min({heap, v11.maxMemoryAllocationSize, v13.maxBufferSize});
 }
+
 } // namespace
 
 int validation_message_count() { return g_validation_messages.load(); }
