@@ -33,4 +33,12 @@ ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 "$shadelab" compare "$scene" --shading gouraud,phong --tessellations 8,16 --size 32x32 --frames 1 --sweep-light 0 --quiet --shard 1/2 --out "$out/s1-32" --no-charts >/dev/null || fail "shard 1 at 32x32"
 "$shadelab" compare --merge "$out/s0" "$out/s1-32" --out "$out/mixed" --no-charts >"$out.log" 2>&1
 [ $? = 2 ] && grep -q "its width is 32, but" "$out.log" || { cat "$out.log"; fail "shards of two sweeps merged"; }
+mkdir -p "$out/not-results"; echo '{}' >"$out/not-results/results.json"
+"$shadelab" compare --merge "$out/not-results" --out "$out/not-merged" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "not the results.json of shadelab compare" "$out.log" || { cat "$out.log"; fail "a results.json without rows merged"; }
+# A shard can hold no rows (more shards than configurations). Its short results.json once sat in the
+# stream's buffer while the chart script read an empty file, and no report was written.
+mkdir -p "$out/no-rows"; echo '{"rows": []}' >"$out/no-rows/results.json"
+"$shadelab" compare --merge "$out/no-rows" --out "$out/empty-merge" >"$out.log" 2>&1 || { cat "$out.log"; fail "merge of no rows"; }
+[ -s "$out/empty-merge/report.html" ] && ! grep -q "charts failed" "$out.log" || { cat "$out.log"; fail "no report for a merge of no rows"; }
 echo ok

@@ -17,7 +17,7 @@
 #include "gpu/pipelines.h"
 #include "render/renderer.h"  // median
 #include "util/error.h"
-#include "util/folders.h"
+#include "util/files.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -228,10 +228,8 @@ int run_bench_command(const BenchArgs& a) {
     summary += line;
     const std::string table = format_table(results) + summary;
     std::printf("%s", table.c_str());
-    std::ofstream(out / "table.txt") << table;
-    std::ofstream json_file(out / "bench.json");
-    json_file << j.dump(2) << "\n";
-    if (!json_file) throw InputError((out / "bench.json").string() + ": cannot write");
+    write_file(out / "table.txt", table);
+    write_file(out / "bench.json", j.dump(2) + "\n");
     std::fflush(stdout);  // the chart script writes to the same stdout
     if (!a.no_charts) draw_charts(out);
     if (int n = validation_message_count(); n > 0) {

@@ -14,7 +14,7 @@
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
-#include "util/folders.h"
+#include "util/files.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -123,9 +123,7 @@ void draw_charts(const std::filesystem::path& out) {
 
 void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, const std::vector<Row>& rows, bool charts) {
     write_csv(out / "results.csv", rows);
-    std::ofstream json(out / "results.json");
-    json << doc.dump(1) << "\n";
-    if (!json) throw EnvironmentError((out / "results.json").string() + ": cannot write file");
+    write_file(out / "results.json", doc.dump(1) + "\n");
     if (charts) draw_charts(out);
 }
 
@@ -162,6 +160,13 @@ int run_merge(const CompareArgs& a) {
         } catch (const nlohmann::json::exception& e) {
             throw InputError(file.string() + ": " + e.what());
         }
+        // Only the keys read below are checked; the rows themselves by row_from_json.
+        const auto is = [&](const char* key, bool (nlohmann::json::*kind)() const noexcept) {
+            return !shard.contains(key) || (shard[key].*kind)();
+        };
+        if (!shard.is_object() || !shard.contains("rows") || !shard["rows"].is_array() || !is("references", &nlohmann::json::is_object) ||
+            !is("stability", &nlohmann::json::is_array))
+            throw InputError(file.string() + ": not the results.json of shadelab compare (an object with an array of rows)");
         if (doc.is_null()) {
             doc = shard;
             first_file = file.string();
@@ -172,8 +177,9 @@ int run_merge(const CompareArgs& a) {
                                  first_file + "'s is " + doc.value(key, nlohmann::json()).dump() + ": shards must come from one sweep");
         if (shard.contains("stability") && !shard["stability"].empty()) doc["stability"] = shard["stability"];
         if (shard.contains("references")) doc["references"].merge_patch(shard["references"]);
-        for (const nlohmann::json& j : shard.at("rows")) {
-            rows.push_back(row_from_json(j, file.string()));
+        for (size_t i = 0; i < shard["rows"].size(); ++i) {
+            const nlohmann::json& j = shard["rows"][i];
+            rows.push_back(row_from_json(j, file.string() + ": rows[" + std::to_string(i) + "]"));
             const Row& r = rows.back();
             const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation), file.string());
             if (!added)

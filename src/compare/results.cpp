@@ -5,6 +5,7 @@
 #include <map>
 
 #include "util/error.h"
+#include "util/files.h"
 
 namespace shadelab {
 
@@ -75,10 +76,9 @@ nlohmann::json stability_json(const StabilitySeries& s) {
 }
 
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
-    std::ofstream out(path);
-    if (!out) throw EnvironmentError(path.string() + ": cannot write file");
-    out << "scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,"
-           "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference\n";
+    std::string out =
+        "scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,"
+        "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference\n";
     char buf[512];
     for (const Row& r : rows) {
         std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s\n",
@@ -87,9 +87,9 @@ void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) 
                       r.error.psnr, r.error.max_err, r.error.p99_err, r.error.over_2, r.error.over_8, r.peak_err, r.centroid_px,
                       (long long)r.error.coverage_mismatch, (long long)r.error.compared, (unsigned long long)r.vertex_bytes,
                       (unsigned long long)r.index_bytes, r.reference.c_str());
-        out << buf;
+        out += buf;
     }
-    if (!out) throw EnvironmentError(path.string() + ": cannot write file");
+    write_file(path, out);
 }
 
 std::vector<Recommendation> recommend(const std::vector<Row>& rows, double target) {

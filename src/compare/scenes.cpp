@@ -9,6 +9,7 @@
 #include "mesh/normals.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/files.h"
 
 namespace shadelab {
 namespace {
@@ -89,8 +90,7 @@ std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir) {
     for (const Builtin& b : kBuiltins) out.push_back({b.name, parse_scene(b.json, std::string(b.name) + ".json", "."), {}, b.purpose});
     std::filesystem::create_directories(work_dir);
     const std::filesystem::path obj = work_dir / "icosahedron.obj";
-    std::ofstream(obj) << kIcosahedronObj;
-    if (!std::filesystem::exists(obj)) throw EnvironmentError(obj.string() + ": cannot write file");
+    write_file(obj, kIcosahedronObj);
     SweepScene s;
     s.name = "obj-icosahedron";
     s.obj = obj;

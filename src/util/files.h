@@ -1,6 +1,7 @@
-// Output folders, as the command line names them.
+// Output folders and files, as the command line names them.
 #pragma once
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -14,6 +15,15 @@ inline void make_folder(const std::filesystem::path& folder) {
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
     if (ec) throw InputError(folder.string() + ": cannot create folder (" + ec.message() + ")");
+}
+
+// Writes `text` to `path` and closes it before returning, so that a chart script started next reads
+// the whole file (an open stream still holds a short text in its buffer) and a failed flush is seen.
+inline void write_file(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw EnvironmentError(path.string() + ": cannot write file");
 }
 
 } // namespace shadelab
