@@ -2,11 +2,14 @@
 // and every malformed file is an InputError naming the file (and the line, where there is one).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "mesh/normals.h"
 #include "mesh/obj.h"
@@ -101,6 +104,40 @@ TEST(Obj, ConcaveQuadAvoidsTheTriangleHoldingItsReflexCorner) {
     const Mesh mesh = load_obj(data("concave_quad.obj"));
     EXPECT_EQ(mesh.triangle_count(), 2u);
     expect_planar_tiling(mesh, 1.0);
+}
+
+// A thick spiral of 600 corners, listed from the middle of its outer arm: its only ears at first are
+// its two ends, far from the first corner, and each cut makes the next ear beside it. All of it tiled.
+TEST(Obj, SpiralFaceIsTiledWhole) {
+    const int half = 300;
+    std::vector<glm::dvec2> outer, inner;
+    for (int i = 0; i < half; ++i) {
+        const double t = 5 * 2 * M_PI * i / (half - 1), r = 1 + t;
+        outer.push_back((r + 0.5) * glm::dvec2(std::cos(t), std::sin(t)));
+        inner.push_back(r * glm::dvec2(std::cos(t), std::sin(t)));
+    }
+    std::vector<glm::dvec2> corners(outer.begin() + half / 2, outer.end());
+    corners.insert(corners.end(), inner.rbegin(), inner.rend());
+    corners.insert(corners.end(), outer.begin(), outer.begin() + half / 2);
+    std::string text, face = "f";
+    char line[96];
+    for (size_t i = 0; i < corners.size(); ++i) {
+        std::snprintf(line, sizeof line, "v %.9g %.9g 0\n", corners[i].x, corners[i].y);
+        text += line;
+        face += " " + std::to_string(i + 1);
+    }
+    const Mesh mesh = parse_obj(text + face + "\n", "spiral.obj");
+    // The shoelace area of the outline as loaded, which the triangles must cover: rounding to float,
+    // and tinyobjloader's parser (14 of these corners come out an ulp off), move it by up to 1e-5.
+    ASSERT_EQ(mesh.positions.size(), corners.size());
+    double twice = 0;
+    for (size_t i = 0; i < corners.size(); ++i) {
+        const glm::dvec3 a = mesh.positions[i], b = mesh.positions[(i + 1) % corners.size()];
+        twice += a.x * b.y - b.x * a.y;
+    }
+    ASSERT_GT(twice, 0) << "the corners should run counter-clockwise";
+    EXPECT_EQ(mesh.triangle_count(), corners.size() - 2);
+    expect_planar_tiling(mesh, twice / 2);
 }
 
 TEST(Obj, NormalsAreLoadedPerPositionNormalPair) {

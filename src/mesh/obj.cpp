@@ -224,20 +224,26 @@ void triangulate(const std::vector<glm::dvec3>& p, std::vector<uint32_t>& out) {
 
     std::vector<uint32_t> left(p.size());
     std::iota(left.begin(), left.end(), 0u);
+    // The search for the next ear starts where the last one was cut, where a new ear most often is:
+    // starting from the first corner each time made a long spiral-shaped face cubic in its corners.
+    size_t start = 0;
     while (left.size() > 3) {
         const size_t m = left.size();
         bool clipped = false;
-        for (size_t k = 0; k < m && !clipped; ++k) {
+        for (size_t step = 0; step < m && !clipped; ++step) {
+            const size_t k = (start + step) % m;
             const size_t i = (k + 1) % m;
-            const uint32_t a = left[(i + m - 1) % m], b = left[i], c = left[(i + 1) % m];
+            const uint32_t a = left[k], b = left[i], c = left[(i + 1) % m];
             if (!(glm::dot(glm::cross(p[b] - p[a], p[c] - p[b]), normal) > 0)) continue;  // reflex or flat
             bool blocked = false;
-            for (uint32_t q : left) {
-                if (q != a && q != b && q != c && inside_or_on(p[a], p[b], p[c], p[q], normal)) blocked = true;
+            for (size_t j = 0; j < m && !blocked; ++j) {
+                const uint32_t q = left[j];
+                blocked = q != a && q != b && q != c && inside_or_on(p[a], p[b], p[c], p[q], normal);
             }
             if (blocked) continue;
             out.insert(out.end(), {a, b, c});
             left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+            start = i == 0 ? k - 1 : k;  // where corner a now is
             clipped = true;
         }
         if (!clipped) break;
