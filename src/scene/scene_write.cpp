@@ -1,10 +1,8 @@
 #include "scene/scene_write.h"
 
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
-#include "util/error.h"
+#include "util/files.h"
 
 namespace shadelab {
 namespace {
@@ -115,12 +113,6 @@ std::string scene_to_json(const Scene& s) {
     return one_line_arrays(root.dump(2)) + "\n";
 }
 
-void write_scene(const std::filesystem::path& path, const Scene& scene) {
-    const std::string text = scene_to_json(scene);
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError(path.string() + ": cannot write scene file");
-}
+void write_scene(const std::filesystem::path& path, const Scene& scene) { write_file(path, scene_to_json(scene)); }
 
 } // namespace shadelab

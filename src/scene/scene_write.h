@@ -12,7 +12,7 @@ namespace shadelab {
 // only its primitive's parameters. An OBJ path is written absolute, so the file can be moved.
 std::string scene_to_json(const Scene& scene);
 
-// Writes scene_to_json(scene) to `path`. Throws InputError("PATH: cannot write scene file").
+// Writes scene_to_json(scene) to `path`. Throws InputError("PATH: cannot write file").
 void write_scene(const std::filesystem::path& path, const Scene& scene);
 
 } // namespace shadelab

@@ -19,11 +19,12 @@ inline void make_folder(const std::filesystem::path& folder) {
 
 // Writes `text` to `path` and closes it before returning, so that a chart script started next reads
 // the whole file (an open stream still holds a short text in its buffer) and a failed flush is seen.
+// The place was the user's to choose, as a PNG's is: InputError("PATH: cannot write file").
 inline void write_file(const std::filesystem::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
     out.close();
-    if (!out) throw EnvironmentError(path.string() + ": cannot write file");
+    if (!out) throw InputError(path.string() + ": cannot write file");
 }
 
 } // namespace shadelab
