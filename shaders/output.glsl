@@ -1,12 +1,20 @@
 // Fragment outputs shared by the variants: the clamped colour, and with WRITE_ID the
 // (object + 1, primitive) pair the oracle tests use to know which triangle covers each pixel.
+#include "shared.h"
+
 layout(location = 0) out vec4 out_color;
+// clamp is min(max(I, 0), 1), and on lavapipe max(NaN, 0) is 0: a NaN would come out black, which no
+// test and no user can tell from a shadow. On the float target it is kept, so that render's nan_pixels
+// and compare's nonfinite_pixels see it; an 8-bit target cannot hold one, and skips the select.
+layout(constant_id = SHADELAB_SPEC_KEEP_NAN) const bool KEEP_NAN = false;
 #ifdef WRITE_ID
 layout(location = 1) out uvec2 out_id;
 #endif
 
 void write_output(vec3 I, uint object) {
-    out_color = vec4(clamp(I, 0.0, 1.0), 1.0);
+    vec3 c = clamp(I, 0.0, 1.0);
+    if (KEEP_NAN) c = mix(c, I, isnan(I));
+    out_color = vec4(c, 1.0);
 #ifdef WRITE_ID
     out_id = uvec2(object + 1u, uint(gl_PrimitiveID));
 #endif

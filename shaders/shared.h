@@ -24,7 +24,9 @@
 #define SHADELAB_SPEC_END (SHADELAB_SPEC_LIGHTS + SHADELAB_SPEC_LIGHT_STRIDE * SHADELAB_MAX_LIGHTS)
 // Baked or not: how many bits specular_power's squaring needs for the scene's shininesses (0: pow).
 #define SHADELAB_SPEC_SHININESS_BITS SHADELAB_SPEC_END
-#define SHADELAB_SPEC_COUNT (SHADELAB_SPEC_SHININESS_BITS + 1)
+// True on the float target: write_output keeps a NaN instead of clamping it to black (output.glsl).
+#define SHADELAB_SPEC_KEEP_NAN (SHADELAB_SPEC_SHININESS_BITS + 1)
+#define SHADELAB_SPEC_COUNT (SHADELAB_SPEC_KEEP_NAN + 1)
 #define SHADELAB_BAKED_FRAME 1        // the eye and the lights
 #define SHADELAB_BAKED_MATERIAL 2     // the one material every object has
 

@@ -41,4 +41,11 @@ mkdir -p "$out/not-results"; echo '{}' >"$out/not-results/results.json"
 mkdir -p "$out/no-rows"; echo '{"rows": []}' >"$out/no-rows/results.json"
 "$shadelab" compare --merge "$out/no-rows" --out "$out/empty-merge" >"$out.log" 2>&1 || { cat "$out.log"; fail "merge of no rows"; }
 [ -s "$out/empty-merge/report.html" ] && ! grep -q "charts failed" "$out.log" || { cat "$out.log"; fail "no report for a merge of no rows"; }
+# A variant with NaN on half its pixels, alone in the sweep: counted, and not recommended, though its
+# RMSE (0.71, each NaN pixel weighing 1) is within this loose target.
+"$shadelab" compare "$scene" --shading "" --variant "$(dirname "$0")/data/variants/nan_left_half.frag" --tessellations 8 \
+  --size 64x64 --frames 1 --sweep-light 0 --target-error 0.9 --quiet --no-charts --out "$out/nan" >"$out.log" 2>&1 || { cat "$out.log"; fail "nan sweep"; }
+nan_row=$(grep "^highlight,nan_left_half,8," "$out/nan/results.csv")
+[ "$(echo "$nan_row" | awk -F, '{print ($NF > 100)}')" = 1 ] || fail "NaN pixels not counted: $nan_row"
+grep -q "highlight        none of the swept configurations meets the target" "$out.log" || { cat "$out.log"; fail "a variant with NaN was recommended"; }
 echo ok

@@ -65,12 +65,29 @@ TEST(CompareRecommend, CheapestThatMeetsTheTargetPerScene) {
     EXPECT_TRUE(j["scenes"]["b"].is_null());
 }
 
+TEST(CompareRecommend, NeverAPictureWithNaN) {
+    // The cheapest row's RMSE is within the target, but its picture holds NaN; another's RMSE is NaN itself
+    // (as a results.json from before non-finite pixels were counted could hold). Neither is recommended.
+    Row nan_pixels = row("a", "mine", 0.001, 0.1, 1);
+    nan_pixels.error.nonfinite = 3;
+    const std::vector<Row> rows = {nan_pixels, row("a", "nan", std::nan(""), 0.2, 1), row("a", "phong", 0.005, 0.5, 1)};
+    const auto recs = recommend(rows, 0.01);
+    ASSERT_EQ(recs.size(), 1u);
+    ASSERT_TRUE(recs[0].row);
+    EXPECT_EQ(recs[0].row->shading, "phong");
+}
+
 TEST(CompareResults, RowsRoundTripThroughJson) {
     Row r = row("s", "phong", 0.01, 1.5, 7);
     r.tessellation = 32;
     r.error.coverage_mismatch = 12;
+    r.error.nonfinite = 5;
     r.reference = "analytic ray-cast";
     const Row back = row_from_json(row_json(r), "x.json");
+    EXPECT_EQ(back.error.nonfinite, 5);
+    nlohmann::json old = row_json(r);
+    old.erase("nonfinite_pixels");  // results.json from before the count: read as none
+    EXPECT_EQ(row_from_json(old, "x.json").error.nonfinite, 0);
     EXPECT_EQ(back.scene, "s");
     EXPECT_EQ(back.tessellation, 32);
     EXPECT_EQ(back.error.coverage_mismatch, 12);

@@ -78,6 +78,26 @@ TEST(Metrics, CoverageMismatchIsCountedApartFromColour) {
     EXPECT_EQ(m.rmse, 0);
 }
 
+TEST(Metrics, NonFinitePixelsAreCountedAndWeighAsTheWholeRange) {
+    // 100 pixels: one NaN in the image, one Inf in the reference. Each is error 1 in all three channels,
+    // the rest exact: RMSE = sqrt(2 * 3 / 300), max 1, p99 = 1 (the 99th smallest of 98 zeros and two ones).
+    ImageF a = filled(10, 10, 0.5f), b = filled(10, 10, 0.5f);
+    a.at(3, 4).g = std::nanf("");
+    b.at(7, 1).b = INFINITY;
+    const ErrorMetrics m = compare_images(a, all(10, 10), b, all(10, 10));
+    EXPECT_EQ(m.nonfinite, 2);
+    EXPECT_EQ(m.compared, 100);
+    EXPECT_NEAR(m.rmse, std::sqrt(6.0 / 300.0), 1e-12);
+    EXPECT_NEAR(m.psnr, 20.0 * std::log10(1.0 / std::sqrt(6.0 / 300.0)), 1e-9);
+    EXPECT_EQ(m.max_err, 1.0);
+    EXPECT_EQ(m.p99_err, 1.0);
+    EXPECT_NEAR(m.over_8, 0.02, 1e-12);
+    // Not covered by the image: neither compared nor counted.
+    Coverage c = all(10, 10);
+    c[4 * 10 + 3] = 0;
+    EXPECT_EQ(compare_images(a, c, b, all(10, 10)).nonfinite, 1);
+}
+
 TEST(Metrics, HighlightPeakAndCentroid) {
     // A 3x1 bar at row 5, columns 2..4, intensities 0.5, 1.0, 0.5, plus a dim pixel below half the peak.
     ImageF s = filled(10, 10, 0.0f);
@@ -121,6 +141,8 @@ TEST(Metrics, HeatMapColours) {
     EXPECT_EQ(h.at(0, 0), glm::vec4(0, 0, 0, 1));
     EXPECT_NEAR(h.at(1, 0).b, 1.0f, 1e-5);
     EXPECT_EQ(h.at(2, 0), glm::vec4(0.2f, 0.4f, 1.0f, 1));
+    a.at(0, 0).r = std::nanf("");  // NaN is off the scale: magenta
+    EXPECT_EQ(heat_map(a, ca, b, cb, 0.1).at(0, 0), glm::vec4(1, 0, 1, 1));
 }
 
 TEST(Metrics, CoefficientOfVariation) {

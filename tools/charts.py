@@ -162,7 +162,7 @@ def fmt(v, digits=4):
 
 COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "gpu_ms", "vertex_invocations",
            "fragment_invocations", "rmse", "psnr", "max_err", "p99_err", "over_2", "over_8", "peak_err",
-           "centroid_px", "coverage_mismatch"]
+           "centroid_px", "coverage_mismatch", "nonfinite_pixels"]
 
 
 def strip(out, r):
@@ -183,7 +183,8 @@ def report(doc, out, charts):
              f"<p>{doc.get('width')}x{doc.get('height')} pixels, median of {doc.get('frames')} frames after a warm-up, "
              f"on {html.escape(str(doc.get('device', '')))}. Errors are linear float, on pixels both images cover; "
              "silhouette differences are counted apart (coverage_mismatch). Heat maps: black = 0, red, yellow, white = 0.1 "
-             "and more; blue = covered in one image only.</p>"]
+             "and more; blue = covered in one image only; magenta = NaN or Inf (nonfinite_pixels, each counted as error 1, "
+             "and never recommended).</p>"]
     refs = doc.get("references") or {}
     if refs:
         parts.append("<h2>Scenes and references</h2><ul>")
@@ -218,7 +219,7 @@ def report(doc, out, charts):
             parts.append(strip(out, ranked[0]).replace("<h4>", "<h4>best, ", 1))
     parts.append("<h2>All configurations</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>")
     for r in rows:
-        parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")
+        parts.append("<tr>" + "".join(f"<td>{fmt(r.get(c, 0))}</td>" for c in COLUMNS) + "</tr>")
     parts.append("</table>")
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write("\n".join(parts))

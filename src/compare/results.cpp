@@ -29,6 +29,7 @@ nlohmann::json row_json(const Row& r) {
             {"peak_err", r.peak_err},
             {"centroid_px", r.centroid_px},
             {"coverage_mismatch", r.error.coverage_mismatch},
+            {"nonfinite_pixels", r.error.nonfinite},
             {"compared_pixels", r.error.compared},
             {"reference", r.reference}};
 }
@@ -55,6 +56,7 @@ Row row_from_json(const nlohmann::json& j, const std::string& where) {
         r.peak_err = j.at("peak_err").get<double>();
         r.centroid_px = j.at("centroid_px").get<double>();
         r.error.coverage_mismatch = j.at("coverage_mismatch").get<int64_t>();
+        r.error.nonfinite = j.value("nonfinite_pixels", int64_t(0));  // absent from results before it was counted
         r.error.compared = j.at("compared_pixels").get<int64_t>();
         r.reference = j.at("reference").get<std::string>();
         return r;
@@ -78,15 +80,16 @@ nlohmann::json stability_json(const StabilitySeries& s) {
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
     std::string out =
         "scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,"
-        "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference\n";
+        "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference,"
+        "nonfinite_pixels\n";
     char buf[512];
     for (const Row& r : rows) {
-        std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s\n",
+        std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s,%lld\n",
                       r.scene.c_str(), r.shading.c_str(), r.tessellation, (unsigned long long)r.triangles, r.wall_ms, r.gpu_ms,
                       (unsigned long long)r.vertex_invocations, (unsigned long long)r.fragment_invocations, r.error.rmse,
                       r.error.psnr, r.error.max_err, r.error.p99_err, r.error.over_2, r.error.over_8, r.peak_err, r.centroid_px,
                       (long long)r.error.coverage_mismatch, (long long)r.error.compared, (unsigned long long)r.vertex_bytes,
-                      (unsigned long long)r.index_bytes, r.reference.c_str());
+                      (unsigned long long)r.index_bytes, r.reference.c_str(), (long long)r.error.nonfinite);
         out += buf;
     }
     write_file(path, out);
@@ -100,7 +103,8 @@ std::vector<Recommendation> recommend(const std::vector<Row>& rows, double targe
             index[r.scene] = out.size();
             out.push_back({r.scene, std::nullopt});
         }
-        if (r.error.rmse > target) continue;
+        // A picture with NaN or Inf in it is broken, however small its error elsewhere.
+        if (!(r.error.rmse <= target) || r.error.nonfinite > 0) continue;
         std::optional<Row>& best = out[index[r.scene]].row;
         const auto cost = [](const Row& x) { return x.vertex_invocations + x.fragment_invocations; };
         if (!best || r.wall_ms < best->wall_ms || (r.wall_ms == best->wall_ms && cost(r) < cost(*best))) best = r;
@@ -109,7 +113,7 @@ std::vector<Recommendation> recommend(const std::vector<Row>& rows, double targe
 }
 
 nlohmann::json recommendation_json(const std::vector<Recommendation>& recs, double target) {
-    nlohmann::json j = {{"target_rmse", target}, {"rule", "per scene, the least wall_ms (then invocations) with rmse <= target"}};
+    nlohmann::json j = {{"target_rmse", target}, {"rule", "per scene, the least wall_ms (then invocations) with rmse <= target and no NaN or Inf pixel"}};
     nlohmann::json scenes = nlohmann::json::object();
     for (const Recommendation& r : recs)
         scenes[r.scene] = r.row ? nlohmann::json{{"shading", r.row->shading},

@@ -87,8 +87,9 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
         int32_t baked;
         std::array<float, SHADELAB_SPEC_END - SHADELAB_SPEC_EYE> values;
         int32_t shininess_bits;
+        VkBool32 keep_nan;
     } spec{key.light_count, int32_t(key.terms), key.shading == Shading::BlinnPhong ? VK_TRUE : VK_FALSE,
-           key.scene.parts, key.scene.values, key.scene.shininess_bits};
+           key.scene.parts, key.scene.values, key.scene.shininess_bits, key.color_format == kColorFormat ? VK_TRUE : VK_FALSE};
     std::array<VkSpecializationMapEntry, SHADELAB_SPEC_COUNT> entries{};
     entries[0] = {SHADELAB_SPEC_LIGHT_COUNT, offsetof(Spec, light_count), sizeof(int32_t)};
     entries[1] = {SHADELAB_SPEC_TERMS, offsetof(Spec, terms), sizeof(int32_t)};
@@ -97,6 +98,7 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     for (uint32_t id = SHADELAB_SPEC_EYE; id < SHADELAB_SPEC_END; ++id)
         entries[id] = {id, uint32_t(offsetof(Spec, values) + (id - SHADELAB_SPEC_EYE) * sizeof(float)), sizeof(float)};
     entries[SHADELAB_SPEC_SHININESS_BITS] = {SHADELAB_SPEC_SHININESS_BITS, offsetof(Spec, shininess_bits), sizeof(int32_t)};
+    entries[SHADELAB_SPEC_KEEP_NAN] = {SHADELAB_SPEC_KEEP_NAN, offsetof(Spec, keep_nan), sizeof(VkBool32)};
     static_assert(SHADELAB_SPEC_BAKED == 3 && SHADELAB_SPEC_EYE == 4, "entries[id] is constant ID id");
     const VkSpecializationInfo spec_info{uint32_t(entries.size()), entries.data(), sizeof(spec), &spec};
 

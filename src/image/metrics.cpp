@@ -13,6 +13,8 @@ double pixel_error(const glm::vec4& a, const glm::vec4& b) {
 
 double intensity(const glm::vec4& p) { return std::max({double(p.r), double(p.g), double(p.b)}); }
 
+bool finite(const glm::vec4& p) { return std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b); }
+
 } // namespace
 
 ErrorMetrics compare_images(const ImageF& image, const Coverage& image_cov, const ImageF& reference, const Coverage& reference_cov) {
@@ -25,9 +27,13 @@ ErrorMetrics compare_images(const ImageF& image, const Coverage& image_cov, cons
         const bool a = image_cov[i] != 0, b = reference_cov[i] != 0;
         if (a != b) ++m.coverage_mismatch;
         if (!a || !b) continue;
-        const glm::dvec3 d = glm::dvec3(image.pixels[i]) - glm::dvec3(reference.pixels[i]);
+        // A NaN would make every figure NaN, and NaN <= target is false only where it is asked that way
+        // round: so a non-finite pixel is counted, and weighs as the largest error a colour can have.
+        const bool bad = !finite(image.pixels[i]) || !finite(reference.pixels[i]);
+        m.nonfinite += bad;
+        const glm::dvec3 d = bad ? glm::dvec3(1) : glm::dvec3(image.pixels[i]) - glm::dvec3(reference.pixels[i]);
         sum_sq += glm::dot(d, d);
-        const double e = pixel_error(image.pixels[i], reference.pixels[i]);
+        const double e = bad ? 1.0 : pixel_error(image.pixels[i], reference.pixels[i]);
         errors.push_back(e);
         // A small allowance, so that a difference of exactly k/255 in float is not counted as over k/255.
         if (e > 2.0 / 255.0 + 1e-7) ++over_2;
@@ -85,6 +91,10 @@ ImageF heat_map(const ImageF& image, const Coverage& image_cov, const ImageF& re
         const bool a = image_cov[i] != 0, b = reference_cov[i] != 0;
         if (a != b) out.pixels[i] = glm::vec4(0.2f, 0.4f, 1.0f, 1);
         if (!a || !b) continue;
+        if (!finite(image.pixels[i]) || !finite(reference.pixels[i])) {
+            out.pixels[i] = glm::vec4(1, 0, 1, 1);  // magenta: NaN or Inf, off the scale
+            continue;
+        }
         // Three ramps in turn: black to red, red to yellow, yellow to white.
         const float t = float(std::clamp(pixel_error(image.pixels[i], reference.pixels[i]) / full_scale, 0.0, 1.0)) * 3.0f;
         out.pixels[i] = glm::vec4(std::min(t, 1.0f), std::clamp(t - 1.0f, 0.0f, 1.0f), std::clamp(t - 2.0f, 0.0f, 1.0f), 1);

@@ -18,6 +18,8 @@ using Coverage = std::vector<uint8_t>;
 struct ErrorMetrics {
     int64_t compared = 0;           // pixels covered in both images
     int64_t coverage_mismatch = 0;  // pixels covered in exactly one: silhouette differences, not colour error
+    int64_t nonfinite = 0;          // compared pixels with a NaN or Inf channel in either image; each counts as
+                                    // error 1 (the whole range) in every channel, so the metrics stay finite
     double rmse = 0;                // sqrt of the mean squared channel difference over R, G, B of compared pixels
     double psnr = 0;                // 20 log10(1 / rmse), peak 1.0; +inf when rmse is 0 (stored as 999)
     double max_err = 0;             // the largest pixel error
