@@ -44,6 +44,9 @@ cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/comp
 cli_test(compare_no_levels 2 "--tessellations ,: no level given" compare --tessellations , --out ${OUT}/compare-bad)
 cli_test(compare_level_twice 2 "--tessellations 8: named twice" compare --tessellations 8,16,8 --out ${OUT}/compare-bad)
 cli_test(compare_variant_twice 2 "--shading/--variant phong: named twice" compare --shading flat,phong,phong --out ${OUT}/compare-bad)
+cli_test(compare_no_objects 2 "no_objects.json: no objects to compare" compare ${SCENES}/no_objects.json --out ${OUT}/compare-bad)
+cli_test(compare_scene_twice 2 "highlight.json: named highlight as an earlier scene is"
+         compare ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/highlight.json --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)

@@ -219,7 +219,13 @@ int run_compare(const CompareArgs& a) {
     make_folder(out / "images");
     std::vector<SweepScene> scenes;
     if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
-    for (const std::string& s : a.scenes) scenes.push_back(load_sweep_scene(s));
+    for (const std::string& s : a.scenes) {
+        scenes.push_back(load_sweep_scene(s));
+        // Rows and images are keyed by the scene's name, its file's stem.
+        for (size_t i = 0; i + 1 < scenes.size(); ++i)
+            if (scenes[i].name == scenes.back().name)
+                throw InputError(s + ": named " + scenes.back().name + " as an earlier scene is (scenes are told apart by file name)");
+    }
 
     // Every configuration in a fixed order, so that shards agree on who runs what.
     struct Config { size_t scene, variant; int level; };

@@ -110,6 +110,8 @@ SweepScene load_sweep_scene(const std::string& path) {
         s.obj = p;
     } else {
         s.scene = load_scene(p);
+        // Nothing drawn is nothing compared: every configuration would "meet" any target.
+        if (s.scene.objects.empty()) throw InputError(path + ": no objects to compare");
     }
     s.purpose = "user scene " + path;
     return s;
