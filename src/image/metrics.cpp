@@ -27,8 +27,8 @@ ErrorMetrics compare_images(const ImageF& image, const Coverage& image_cov, cons
         const bool a = image_cov[i] != 0, b = reference_cov[i] != 0;
         if (a != b) ++m.coverage_mismatch;
         if (!a || !b) continue;
-        // A NaN would make every figure NaN, and NaN <= target is false only where it is asked that way
-        // round: so a non-finite pixel is counted, and weighs as the largest error a colour can have.
+        // One NaN would make every figure NaN, and a NaN RMSE passes a check written as `rmse > target`.
+        // So a non-finite pixel is counted, and weighs as the largest error a colour can have.
         const bool bad = !finite(image.pixels[i]) || !finite(reference.pixels[i]);
         m.nonfinite += bad;
         const glm::dvec3 d = bad ? glm::dvec3(1) : glm::dvec3(image.pixels[i]) - glm::dvec3(reference.pixels[i]);
