@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "mesh/normals.h"
+#include "util/error.h"
 
 namespace shadelab {
 namespace {
@@ -161,6 +162,14 @@ FlatMesh flat_mesh(const Mesh& mesh) {
 
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect) {
+    // Each object's vertices and indices are allocations of their own, and many GPUs allow 4096 in all
+    // (lavapipe 2^32 - 1). A scene past that is refused by name, with room left for the scene's own two
+    // buffers and for the targets and readbacks beside it, instead of failing inside vkAllocateMemory.
+    const uint64_t limit = ctx.properties.limits.maxMemoryAllocationCount;
+    if (2 * uint64_t(scene.objects.size()) + kAllocationsBesideObjects > limit)
+        throw InputError("the scene has " + std::to_string(scene.objects.size()) + " objects, and this device allows " +
+                         std::to_string(limit) + " memory allocations in all, two for each object: at most " +
+                         std::to_string(limit > kAllocationsBesideObjects ? (limit - kAllocationsBesideObjects) / 2 : 0));
     GpuScene g;
     g.shading = shading;
     try {

@@ -2,6 +2,7 @@
 // the objects' storage buffer, and the descriptor set that binds them.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -90,6 +91,12 @@ struct FlatMesh {
 };
 FlatMesh flat_mesh(const Mesh& mesh);
 
+// Memory allocations upload_scene leaves to others besides two for each object: the scene's frame and
+// objects buffers, and the targets, readbacks and viewer images that live beside it.
+inline constexpr uint64_t kAllocationsBesideObjects = 16;
+
+// Throws InputError if the scene's objects need more memory allocations than the device allows
+// (maxMemoryAllocationCount, less kAllocationsBesideObjects), EnvironmentError if an allocation fails.
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect);
 void destroy_gpu_scene(const Context& ctx, GpuScene& scene);

@@ -26,6 +26,15 @@ SceneConstants scene_constants(const Renderer& r) {
 
 } // namespace
 
+namespace {
+
+// "4096 MiB", "64 KiB": whole units, so that a small limit (as in a test) does not read "0 MiB".
+std::string bytes_text(VkDeviceSize bytes) {
+    return bytes >= (VkDeviceSize(1) << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes >> 10) + " KiB";
+}
+
+} // namespace
+
 void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDeviceSize bytes_per_pixel) {
     const std::string size = "--size " + std::to_string(width) + "x" + std::to_string(height);
     const uint32_t limit = std::min(ctx.properties.limits.maxImageDimension2D,
@@ -34,8 +43,8 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
         throw InputError(size + ": each side must be between 1 and " + std::to_string(limit) + " on this device");
     const VkDeviceSize largest = VkDeviceSize(width) * height * bytes_per_pixel;
     if (largest > ctx.max_allocation)
-        throw InputError(size + ": its colour target needs " + std::to_string(largest >> 20) +
-                         " MiB in one allocation, and this device allows at most " + std::to_string(ctx.max_allocation >> 20) + " MiB");
+        throw InputError(size + ": its colour target needs " + bytes_text(largest) + " in one allocation, and this device allows at most " +
+                         bytes_text(ctx.max_allocation));
 }
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
