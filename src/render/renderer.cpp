@@ -24,10 +24,6 @@ SceneConstants scene_constants(const Renderer& r) {
     return b;
 }
 
-} // namespace
-
-namespace {
-
 // "4096 MiB", "64 KiB": whole units, so that a small limit (as in a test) does not read "0 MiB".
 std::string bytes_text(VkDeviceSize bytes) {
     return bytes >= (VkDeviceSize(1) << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes >> 10) + " KiB";
