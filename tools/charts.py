@@ -11,6 +11,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 try:
     import matplotlib
@@ -75,6 +76,11 @@ def grid(n):
     return fig, list(axes.flat)
 
 
+def title(fig, text):
+    # Wrapped to the figure's width: a sweep of one scene is one panel wide, narrower than the title.
+    fig.suptitle(textwrap.fill(text, int(fig.get_figwidth() * 12)), fontsize=10)
+
+
 def save(fig, out, name):
     fig.tight_layout()
     for ext in ("png", "svg"):
@@ -96,7 +102,7 @@ def chart_error_vs_time(doc, out):
         ax.set_ylabel("RMSE (linear)")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"Error against time per frame ({doc.get('width')}x{doc.get('height')}, {doc.get('device', '')})", fontsize=10)
+    title(fig, f"Error against time per frame ({doc.get('width')}x{doc.get('height')}, {doc.get('device', '')})")
     save(fig, out, "error_vs_time")
 
 
@@ -115,7 +121,7 @@ def chart_error_vs_triangles(doc, out):
         ax.set_ylabel("RMSE (linear)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6)
-    fig.suptitle("Convergence: error against triangle count (slope of the log-log fit in the legend)", fontsize=10)
+    title(fig, "Convergence: error against triangle count (slope of the log-log fit in the legend)")
     save(fig, out, "error_vs_triangles")
 
 
