@@ -108,12 +108,6 @@ std::string_view next_word(std::string_view& s) {
     return word;
 }
 
-size_t count_words(std::string_view s) {
-    size_t n = 0;
-    while (!next_word(s).empty()) ++n;
-    return n;
-}
-
 // Checks the first three numbers of a "v" or "vn" line: present, numbers, and finite as floats.
 // (strtod follows LC_NUMERIC; the program keeps the "C" locale.)
 void check_coordinates(const std::string& name, size_t line, std::string_view rest, const char* what) {
@@ -137,9 +131,11 @@ void check_coordinates(const std::string& name, size_t line, std::string_view re
 // Checks one corner of a face as written: "v", "v/vt", "v//vn" or "v/vt/vn", each a non-zero integer
 // that fits an int. tinyobjloader reads "1a" as 1, wraps 4294967299 to 3, and reports 0 with a message
 // of its own without the line; each of those would draw a wrong picture or say less than this does.
-void check_corner(const std::string& where, std::string_view corner) {
-    const std::string shown(corner.substr(0, 32));
-    const auto bad = [&](const std::string& why) { fail(where, "face corner '" + shown + "' " + why); };
+void check_corner(const std::string& name, size_t line, std::string_view corner) {
+    // The message is built only on failure: this runs for every corner of every face.
+    const auto bad = [&](const char* why) {
+        fail(at_line(name, line), "face corner '" + std::string(corner.substr(0, 32)) + "' " + why);
+    };
     std::string_view rest = corner;
     for (int part = 0;; ++part) {
         const size_t slash = rest.find('/');
@@ -188,12 +184,13 @@ std::vector<FaceLine> scan(const std::string& name, const std::string& text) {
         } else if (line.size() >= 3 && line[0] == 'v' && line[1] == 'n' && is_blank(line[2])) {
             check_coordinates(name, number, line.substr(3), "normal");
         } else if (line.size() >= 2 && line[0] == 'f' && is_blank(line[1])) {
-            const size_t count = count_words(line.substr(2));
+            // One walk over the corners both checks and counts them.
+            size_t count = 0;
+            std::string_view corners = line.substr(2);
+            for (std::string_view c = next_word(corners); !c.empty(); c = next_word(corners), ++count) check_corner(name, number, c);
             if (count < 3) {
                 fail(at_line(name, number), "face needs at least 3 vertices, has " + std::to_string(count));
             }
-            std::string_view corners = line.substr(2);
-            for (std::string_view c = next_word(corners); !c.empty(); c = next_word(corners)) check_corner(at_line(name, number), c);
             faces.push_back({number, line.substr(2), count});
         }
     });
