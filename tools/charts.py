@@ -225,7 +225,7 @@ def report(doc, out, charts):
             parts.append(strip(out, ranked[0]).replace("<h4>", "<h4>best, ", 1))
     parts.append("<h2>All configurations</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>")
     for r in rows:
-        parts.append("<tr>" + "".join(f"<td>{fmt(r.get(c, 0))}</td>" for c in COLUMNS) + "</tr>")
+        parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")
     parts.append("</table>")
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write("\n".join(parts))

@@ -186,6 +186,7 @@ int run_merge(const CompareArgs& a) {
                 throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at tessellation " + std::to_string(r.tessellation) +
                                  " is also in " + it->second + " (a shard named twice?)");
             all_rows.push_back(j);
+            all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
         }
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
