@@ -41,9 +41,16 @@ namespace {
 
 std::vector<Variant> parse_variants(const CompareArgs& a) {
     std::vector<Variant> out;
+    // Rows, images and the recommendation are keyed by the variant's name, so two of one name would
+    // overwrite each other's results: each name is checked as it comes, before anything is compiled.
+    const auto claim = [&](const std::string& name) {
+        if (std::any_of(out.begin(), out.end(), [&](const Variant& v) { return v.name == name; }))
+            throw InputError("--shading/--variant " + name + ": named twice (a --variant takes its file's name)");
+    };
     for (const std::string& name : split_commas(a.shading)) {
         Variant v;
         if (!parse_shading(name, v.shading)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        claim(name);
         v.name = name;
         out.push_back(v);
     }
@@ -55,6 +62,7 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         const std::filesystem::path dir = std::filesystem::path(file).parent_path();
         Variant v;
         v.name = std::filesystem::path(file).stem().string();
+        claim(v.name);
         v.shading = Shading::Phong;  // phong.vert's inputs: world position, unit normal, object index
         for (bool ids : {false, true}) {
             GlslResult r = compile_glsl(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
@@ -72,12 +80,6 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         out.push_back(v);
     }
     if (out.empty()) throw InputError("--shading: no variants to sweep");
-    // Rows, images and the recommendation are keyed by the variant's name, so two of one name would
-    // overwrite each other's results.
-    for (size_t i = 0; i < out.size(); ++i)
-        for (size_t j = 0; j < i; ++j)
-            if (out[i].name == out[j].name)
-                throw InputError("--shading/--variant " + out[i].name + ": named twice (a --variant takes its file's name)");
     return out;
 }
 
@@ -221,11 +223,11 @@ int run_compare(const CompareArgs& a) {
     std::vector<SweepScene> scenes;
     if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
     for (const std::string& s : a.scenes) {
-        scenes.push_back(load_sweep_scene(s));
-        // Rows and images are keyed by the scene's name, its file's stem.
-        for (size_t i = 0; i + 1 < scenes.size(); ++i)
-            if (scenes[i].name == scenes.back().name)
-                throw InputError(s + ": named " + scenes.back().name + " as an earlier scene is (scenes are told apart by file name)");
+        SweepScene scene = load_sweep_scene(s);
+        // Rows and images are keyed by the scene's name, its file's stem, as they are by a variant's.
+        if (std::any_of(scenes.begin(), scenes.end(), [&](const SweepScene& e) { return e.name == scene.name; }))
+            throw InputError(s + ": named " + scene.name + " as an earlier scene is (scenes are told apart by file name)");
+        scenes.push_back(std::move(scene));
     }
 
     // Every configuration in a fixed order, so that shards agree on who runs what.
