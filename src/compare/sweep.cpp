@@ -88,9 +88,9 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int l
     // Speed: without the ID attachment, which would add to the variant's own cost.
     Renderer r = create_renderer(ctx, prepared, options_for(variant, s, false, SHADELAB_TERM_ALL));
     // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
-    // indices counted once, though the index buffer holds them twice, for the cull (GpuMesh::indices).
+    // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
     for (const GpuMesh& m : r.gpu.meshes) {
-        row.vertex_bytes += m.vertices.size;
+        row.vertex_bytes += m.vertex_bytes;
         row.index_bytes += m.all_indices.size() * sizeof(uint32_t);
     }
     FrameTimes times;

@@ -125,6 +125,12 @@ VkDeviceSize largest_allocation(VkPhysicalDevice physical, const VkPhysicalDevic
 
 int validation_message_count() { return g_validation_messages.load(); }
 
+std::string bytes_text(VkDeviceSize bytes, bool round_up) {
+    const int shift = bytes >= (VkDeviceSize(1) << 20) ? 20 : 10;
+    const VkDeviceSize units = (bytes + (round_up ? (VkDeviceSize(1) << shift) - 1 : 0)) >> shift;
+    return std::to_string(units) + (shift == 20 ? " MiB" : " KiB");
+}
+
 const char* vk_result_name(VkResult result) {
     switch (result) {
 #define NAME(r) case r: return #r

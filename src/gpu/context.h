@@ -39,6 +39,11 @@ void destroy_context(Context& context);
 // Validation messages (warnings and errors) seen by any context's messenger since the process started.
 int validation_message_count();
 
+// A size in messages: "2048 MiB", "64 KiB", in whole units so that a small limit (as in a test) does
+// not read "0 MiB". What is needed rounds up and what is allowed down (`round_up` false), so that a
+// need just past a limit never reads the same as it.
+std::string bytes_text(VkDeviceSize bytes, bool round_up);
+
 // Vulkan's names for a VkResult, for error messages.
 const char* vk_result_name(VkResult result);
 

@@ -73,16 +73,20 @@ void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, 
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout.layout, 0, 1, &scene.set, 0, nullptr);
-    for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
-        const GpuMesh& m = scene.meshes[i];
+    uint32_t bound = UINT32_MAX;  // the block whose buffers are bound
+    for (const GpuMesh& m : scene.meshes) {
         if (m.count == 0) continue;
+        if (m.block != bound) {
+            const MeshBlock& block = scene.blocks[m.block];
+            const VkDeviceSize offset = 0;
+            vkCmdBindVertexBuffers(cmd, 0, 1, &block.vertices.buffer, &offset);
+            vkCmdBindIndexBuffer(cmd, block.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+            bound = m.block;
+        }
         // A mirrored model matrix reverses the on-screen winding of outward faces.
         vkCmdSetFrontFace(cmd, m.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &m.vertices.buffer, &offset);
         vkCmdPushConstants(cmd, layout.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, kDrawDataSize, &m.draw);
-        vkCmdBindIndexBuffer(cmd, m.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, m.count, 1, m.first, 0, 0);
+        vkCmdDrawIndexed(cmd, m.count, 1, m.first, m.base_vertex, 0);
     }
 }
 

@@ -15,36 +15,107 @@ namespace {
 
 glm::vec4 rgb(const glm::dvec3& c, double w = 0.0) { return glm::vec4(glm::dvec4(c, w)); }
 
-GpuMesh upload_mesh(const Context& ctx, const PreparedObject& object, Shading shading) {
-    GpuMesh m;
+// A mesh as the variant draws it, before it has a place in a block.
+struct MeshData {
+    GpuMesh mesh;
+    std::vector<float> vertices;
+    uint32_t vertex_count = 0;
+};
+
+MeshData mesh_data(const PreparedObject& object, Shading shading) {
+    MeshData d;
+    GpuMesh& m = d.mesh;
     m.mirrored = object.mirrored;
     const Mesh& mesh = object.mesh;
-    if (mesh.indices.empty()) return m;
-    std::vector<float> v;
+    if (mesh.indices.empty()) return d;
     if (shading == Shading::Flat) {
         FlatMesh f = flat_mesh(mesh);  // the mesh's triangles in its order, so the planes below fit it too
-        v = std::move(f.vertices);
+        d.vertices = std::move(f.vertices);
+        d.vertex_count = uint32_t(d.vertices.size() / 9);
         m.all_indices = std::move(f.indices);
     } else {
-        v.reserve(mesh.positions.size() * 6);
+        d.vertices.reserve(mesh.positions.size() * 6);
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             const glm::vec3& p = mesh.positions[i];
             const glm::vec3& n = mesh.normals[i];
-            v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+            d.vertices.insert(d.vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
         }
+        d.vertex_count = uint32_t(mesh.positions.size());
         m.all_indices = mesh.indices;
     }
     m.count = uint32_t(m.all_indices.size());
-    m.vertices = create_buffer_with(ctx, v.data(), v.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    // Both halves (GpuMesh::indices) start with every triangle, copied straight into the mapped buffer.
-    const size_t index_bytes = m.all_indices.size() * sizeof(uint32_t);
-    m.indices = create_buffer(ctx, 2 * index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    for (int half = 0; half < 2; ++half)
-        std::memcpy(static_cast<char*>(m.indices.mapped) + half * index_bytes, m.all_indices.data(), index_bytes);
+    m.vertex_bytes = d.vertices.size() * sizeof(float);
     m.faces = face_planes(mesh.positions, mesh.indices);
     m.drawn_triangles.resize(m.all_indices.size() / 3);
     std::iota(m.drawn_triangles.begin(), m.drawn_triangles.end(), 0u);
-    return m;
+    return d;
+}
+
+// Gives each mesh with triangles its block and its place in it, filling a block with consecutive
+// meshes while its vertices and its indices (both halves) each fit one allocation and a draw can
+// address them (vertexOffset is an int32_t, firstIndex a uint32_t). Returns the number of blocks;
+// throws InputError for a mesh that does not fit a block of its own.
+uint32_t place_meshes(std::vector<MeshData>& meshes, VkDeviceSize max_allocation) {
+    struct Fill {
+        VkDeviceSize vertex_bytes = 0, index_bytes = 0;
+        uint64_t vertices = 0, indices = 0;
+    };
+    auto fits = [max_allocation](const Fill& f) {
+        return f.vertex_bytes <= max_allocation && f.index_bytes <= max_allocation && f.vertices <= uint64_t(INT32_MAX) &&
+               f.indices <= uint64_t(UINT32_MAX);
+    };
+    uint32_t blocks = 0;
+    Fill fill;
+    for (size_t i = 0; i < meshes.size(); ++i) {
+        GpuMesh& m = meshes[i].mesh;
+        if (m.count == 0) continue;
+        const Fill own{m.vertex_bytes, 2 * VkDeviceSize(m.count) * sizeof(uint32_t), meshes[i].vertex_count, 2 * uint64_t(m.count)};
+        if (!fits(own))
+            throw InputError("objects[" + std::to_string(i) + "]: its mesh of " + std::to_string(m.count / 3) + " triangles needs " +
+                             bytes_text(own.vertex_bytes, true) + " of vertices and " + bytes_text(own.index_bytes, true) +
+                             " of indices (each triangle's twice, for the cull), each in one allocation, and this device allows at most " +
+                             bytes_text(max_allocation, false));
+        Fill grown{fill.vertex_bytes + own.vertex_bytes, fill.index_bytes + own.index_bytes, fill.vertices + own.vertices,
+                   fill.indices + own.indices};
+        if (blocks == 0 || !fits(grown)) {
+            ++blocks;
+            fill = Fill{};
+            grown = own;
+        }
+        m.block = blocks - 1;
+        m.base_vertex = int32_t(fill.vertices);
+        m.base_index = uint32_t(fill.indices);
+        m.first = m.base_index;
+        fill = grown;
+    }
+    return blocks;
+}
+
+// Creates the blocks and copies each mesh into its place: its vertices, and its indices into both
+// halves. Each mesh's vertices are let go once copied.
+void upload_blocks(const Context& ctx, GpuScene& g, std::vector<MeshData>& meshes, uint32_t blocks) {
+    std::vector<VkDeviceSize> vertex_bytes(blocks, 0), index_bytes(blocks, 0);
+    for (const MeshData& d : meshes) {
+        if (d.mesh.count == 0) continue;
+        vertex_bytes[d.mesh.block] += d.mesh.vertex_bytes;
+        index_bytes[d.mesh.block] += 2 * VkDeviceSize(d.mesh.count) * sizeof(uint32_t);
+    }
+    for (uint32_t b = 0; b < blocks; ++b) {
+        g.blocks.emplace_back();
+        g.blocks.back().vertices = create_buffer(ctx, vertex_bytes[b], VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        g.blocks.back().indices = create_buffer(ctx, index_bytes[b], VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    }
+    for (MeshData& d : meshes) {
+        const GpuMesh& m = d.mesh;
+        if (m.count == 0) continue;
+        const MeshBlock& block = g.blocks[m.block];
+        const VkDeviceSize stride = m.vertex_bytes / d.vertex_count;
+        std::memcpy(static_cast<char*>(block.vertices.mapped) + VkDeviceSize(m.base_vertex) * stride, d.vertices.data(), m.vertex_bytes);
+        std::vector<float>().swap(d.vertices);
+        uint32_t* indices = static_cast<uint32_t*>(block.indices.mapped) + m.base_index;
+        for (int half = 0; half < 2; ++half)
+            std::memcpy(indices + half * m.count, m.all_indices.data(), m.count * sizeof(uint32_t));
+    }
 }
 
 } // namespace
@@ -162,21 +233,27 @@ FlatMesh flat_mesh(const Mesh& mesh) {
 
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect) {
-    // Each object's vertices and indices are allocations of their own, and many GPUs allow 4096 in all
-    // (lavapipe 2^32 - 1). A scene past that is refused by name, with room left for the scene's own two
-    // buffers and for the targets and readbacks beside it, instead of failing inside vkAllocateMemory.
+    std::vector<MeshData> meshes;
+    meshes.reserve(scene.objects.size());
+    for (const PreparedObject& o : scene.objects) {
+        meshes.push_back(mesh_data(o, shading));
+        meshes.back().mesh.draw = draw_data(o, uint32_t(meshes.size() - 1));
+    }
+    const uint32_t blocks = place_meshes(meshes, ctx.max_allocation);
+    // Many GPUs allow 4096 allocations in all (lavapipe 2^32 - 1). Blocks make a scene that needs more
+    // unlikely, but one that does is refused by name, with room left for the scene's own two buffers
+    // and for the targets and readbacks beside it, instead of failing inside vkAllocateMemory.
     const uint64_t limit = ctx.properties.limits.maxMemoryAllocationCount;
-    if (2 * uint64_t(scene.objects.size()) + kAllocationsBesideObjects > limit)
-        throw InputError("the scene has " + std::to_string(scene.objects.size()) + " objects, and this device allows " +
-                         std::to_string(limit) + " memory allocations in all, two for each object: at most " +
-                         std::to_string(limit > kAllocationsBesideObjects ? (limit - kAllocationsBesideObjects) / 2 : 0));
+    if (2 * uint64_t(blocks) + kAllocationsBesideMeshes > limit)
+        throw InputError("the scene's meshes need " + std::to_string(2 * uint64_t(blocks)) + " memory allocations (" +
+                         std::to_string(blocks) + " blocks of vertices and indices, of at most " + bytes_text(ctx.max_allocation, false) +
+                         " each), and this device allows " + std::to_string(limit) + " in all, " +
+                         std::to_string(kAllocationsBesideMeshes) + " of them kept for the rest");
     GpuScene g;
     g.shading = shading;
     try {
-        for (const PreparedObject& o : scene.objects) {
-            g.meshes.push_back(upload_mesh(ctx, o, shading));
-            g.meshes.back().draw = draw_data(o, uint32_t(g.meshes.size() - 1));
-        }
+        upload_blocks(ctx, g, meshes, blocks);
+        for (MeshData& d : meshes) g.meshes.push_back(std::move(d.mesh));
 
         FrameData frame = frame_data(scene.scene, aspect);
         g.frame = create_buffer_with(ctx, &frame, sizeof(frame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
@@ -218,18 +295,18 @@ void cull_back_faces(GpuScene& g, const PreparedScene& scene, bool number_triang
         if (m.all_indices.empty()) continue;
         // The test is on the object's own planes, so the eye goes into object space instead.
         const glm::dvec4 eye = glm::inverse(scene.objects[i].model) * glm::dvec4(scene.scene.camera.eye, 1.0);
-        m.first = half ? uint32_t(m.all_indices.size()) : 0u;
+        m.first = m.base_index + (half ? uint32_t(m.all_indices.size()) : 0u);
         const uint32_t kept = keep_front_faces(m.faces, m.all_indices.data(), glm::vec3(glm::dvec3(eye) / eye.w),
-                                               static_cast<uint32_t*>(m.indices.mapped) + m.first,
+                                               static_cast<uint32_t*>(g.blocks[m.block].indices.mapped) + m.first,
                                                number_triangles ? m.drawn_triangles.data() : nullptr);
         m.count = 3 * kept;
     }
 }
 
 void destroy_gpu_scene(const Context& ctx, GpuScene& g) {
-    for (GpuMesh& m : g.meshes) {
-        destroy_buffer(ctx, m.vertices);
-        destroy_buffer(ctx, m.indices);
+    for (MeshBlock& b : g.blocks) {
+        destroy_buffer(ctx, b.vertices);
+        destroy_buffer(ctx, b.indices);
     }
     destroy_buffer(ctx, g.frame);
     destroy_buffer(ctx, g.objects);

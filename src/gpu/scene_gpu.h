@@ -1,5 +1,5 @@
-// A prepared scene in GPU memory: vertex and index buffers per object, the frame's uniform buffer,
-// the objects' storage buffer, and the descriptor set that binds them.
+// A prepared scene in GPU memory: the objects' vertices and indices (in shared blocks), the frame's
+// uniform buffer, the objects' storage buffer, and the descriptor set that binds them.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -37,14 +37,17 @@ struct DrawData {
 static_assert(sizeof(LightData) == 64 && sizeof(FrameData) == 80 + 64 * SHADELAB_MAX_LIGHTS && sizeof(ObjectData) == 128);
 static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataSize);
 
+// One object's share of a MeshBlock, and what its draw and its cull need.
 struct GpuMesh {
-    Buffer vertices;
-    // Two halves, each with room for every triangle: what is drawn, every triangle in both until
-    // cull_back_faces writes fewer to one. Two, so that the next frame's cull can write one half while
-    // the frame before it still reads the other (render_frames).
-    Buffer indices;
-    uint32_t first = 0;   // the first index drawn: 0, or the start of the second half
-    uint32_t count = 0;   // indices drawn; 0 for a mesh without triangles, which has no buffers
+    uint32_t block = 0;        // GpuScene::blocks[block] holds its vertices and indices
+    int32_t base_vertex = 0;   // its first vertex in the block's vertex buffer (the draw's vertexOffset)
+    uint32_t base_index = 0;   // its first index in the block's index buffer
+    VkDeviceSize vertex_bytes = 0;  // its share of the block's vertex buffer
+    // From base_index, two halves, each with room for every triangle: what is drawn, every triangle in
+    // both until cull_back_faces writes fewer to one. Two, so that the next frame's cull can write one
+    // half while the frame before it still reads the other (render_frames).
+    uint32_t first = 0;   // the first index drawn, in the block: the start of one half
+    uint32_t count = 0;   // indices drawn; 0 for a mesh without triangles, which has no share of a block
     bool mirrored = false;
     DrawData draw;        // pushed before its draw
     // For cull_back_faces: every triangle's indices and plane, and the mesh's number of each triangle
@@ -55,9 +58,18 @@ struct GpuMesh {
     std::vector<uint32_t> drawn_triangles;
 };
 
+// The vertices and indices of consecutive objects, in one buffer each: a scene of many small objects
+// takes two memory allocations instead of two for each (many GPUs allow 4096 in all), and its draws
+// bind buffers once. A block holds as many objects as fit the device's largest allocation.
+struct MeshBlock {
+    Buffer vertices;
+    Buffer indices;
+};
+
 struct GpuScene {
     Shading shading = Shading::Phong;  // flat meshes differ in layout, so the buffers are per variant
     std::vector<GpuMesh> meshes;
+    std::vector<MeshBlock> blocks;
     Buffer frame;    // FrameData, persistently mapped
     Buffer objects;  // ObjectData[], persistently mapped
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -91,17 +103,18 @@ struct FlatMesh {
 };
 FlatMesh flat_mesh(const Mesh& mesh);
 
-// Memory allocations upload_scene leaves to others besides two for each object: the scene's frame and
-// objects buffers, and the targets, readbacks and viewer images that live beside it.
-inline constexpr uint64_t kAllocationsBesideObjects = 16;
+// Memory allocations upload_scene leaves to others besides two for each mesh block: the scene's frame
+// and objects buffers, and the targets, readbacks and viewer images that live beside it.
+inline constexpr uint64_t kAllocationsBesideMeshes = 16;
 
-// Throws InputError if the scene's objects need more memory allocations than the device allows
-// (maxMemoryAllocationCount, less kAllocationsBesideObjects), EnvironmentError if an allocation fails.
+// Throws InputError if one object's vertices or indices exceed the device's largest allocation
+// (Context::max_allocation), or the blocks need more memory allocations than the device allows
+// (maxMemoryAllocationCount, less kAllocationsBesideMeshes); EnvironmentError if an allocation fails.
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect);
 void destroy_gpu_scene(const Context& ctx, GpuScene& scene);
 
-// Rewrites half `half` (0 or 1) of each mesh's index buffer with the triangles that may face the
+// Rewrites half `half` (0 or 1) of each mesh's indices with the triangles that may face the
 // scene's camera (mesh/back_faces.h), and points the meshes' `first` and `count` at it. Call it before
 // recording a frame whenever the camera may have moved, and only while no submitted frame still reads
 // that half. `number_triangles` also fills drawn_triangles, which only a frame that writes primitive

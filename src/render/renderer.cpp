@@ -24,11 +24,6 @@ SceneConstants scene_constants(const Renderer& r) {
     return b;
 }
 
-// "4096 MiB", "64 KiB": whole units, so that a small limit (as in a test) does not read "0 MiB".
-std::string bytes_text(VkDeviceSize bytes) {
-    return bytes >= (VkDeviceSize(1) << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes >> 10) + " KiB";
-}
-
 } // namespace
 
 void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDeviceSize bytes_per_pixel) {
@@ -39,8 +34,8 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
         throw InputError(size + ": each side must be between 1 and " + std::to_string(limit) + " on this device");
     const VkDeviceSize largest = VkDeviceSize(width) * height * bytes_per_pixel;
     if (largest > ctx.max_allocation)
-        throw InputError(size + ": its colour target needs " + bytes_text(largest) + " in one allocation, and this device allows at most " +
-                         bytes_text(ctx.max_allocation));
+        throw InputError(size + ": its colour target needs " + bytes_text(largest, true) + " in one allocation, and this device allows at most " +
+                         bytes_text(ctx.max_allocation, false));
 }
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
