@@ -29,6 +29,9 @@ cli_test(no_such_device 1 "--device 7: no such Vulkan device index (indices run 
 # Once std::stoul's out_of_range, reported as an internal error.
 cli_test(device_index_overflow 1 "no such Vulkan device index" render --device 99999999999999999999)
 cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, bench)" rneder)
+# Both once said only "A subcommand is required".
+cli_test(option_before_command 2 "--frob: unknown option; options follow a command" --frob)
+cli_test(no_command 2 "a command is required: render, compare, view or bench")
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
 
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})

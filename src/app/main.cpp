@@ -29,11 +29,15 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        // CLI11 says only "A subcommand is required" for a misspelt one.
-        if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty())
-            std::fprintf(stderr, "shadelab: %s: unknown command (render, compare, view, bench)\n", argv[1]);
-        else
+        // CLI11 says only "A subcommand is required" for a misspelt command, an option before any, or none.
+        if (!app.get_subcommands().empty())
             std::fprintf(stderr, "shadelab: %s\n", e.what());
+        else if (argc < 2)
+            std::fprintf(stderr, "shadelab: a command is required: render, compare, view or bench (--help says more)\n");
+        else if (argv[1][0] == '-')
+            std::fprintf(stderr, "shadelab: %s: unknown option; options follow a command (render, compare, view, bench)\n", argv[1]);
+        else
+            std::fprintf(stderr, "shadelab: %s: unknown command (render, compare, view, bench)\n", argv[1]);
         return 2;
     }
     try {
