@@ -74,6 +74,30 @@ void expect_planar_tiling(const Mesh& mesh, double expected_area) {
     EXPECT_NEAR(total, expected_area, 1e-6);
 }
 
+// An OBJ of one face through `corners` (z = 0), in their order.
+std::string face_obj(const std::vector<glm::dvec2>& corners) {
+    std::string text, face = "f";
+    char line[96];
+    for (size_t i = 0; i < corners.size(); ++i) {
+        std::snprintf(line, sizeof line, "v %.9g %.9g 0\n", corners[i].x, corners[i].y);
+        text += line;
+        face += " " + std::to_string(i + 1);
+    }
+    return text + face + "\n";
+}
+
+// The shoelace area of the face's outline as loaded (its first `corners` positions, in order), which
+// its triangles must cover: rounding to float, and tinyobjloader's parser (a few corners come out an
+// ulp off), move it from the area of the corners as written by up to 1e-5.
+double outline_area(const Mesh& mesh, size_t corners) {
+    double twice = 0;
+    for (size_t i = 0; i < corners; ++i) {
+        const glm::dvec3 a = mesh.positions[i], b = mesh.positions[(i + 1) % corners];
+        twice += a.x * b.y - b.x * a.y;
+    }
+    return twice / 2;
+}
+
 TEST(Obj, QuadIsTwoCounterClockwiseTrianglesWithoutNormals) {
     const Mesh mesh = load_obj(data("quad_no_normals.obj"));
     EXPECT_EQ(mesh.positions.size(), 4u);
@@ -119,25 +143,52 @@ TEST(Obj, SpiralFaceIsTiledWhole) {
     std::vector<glm::dvec2> corners(outer.begin() + half / 2, outer.end());
     corners.insert(corners.end(), inner.rbegin(), inner.rend());
     corners.insert(corners.end(), outer.begin(), outer.begin() + half / 2);
-    std::string text, face = "f";
-    char line[96];
-    for (size_t i = 0; i < corners.size(); ++i) {
-        std::snprintf(line, sizeof line, "v %.9g %.9g 0\n", corners[i].x, corners[i].y);
-        text += line;
-        face += " " + std::to_string(i + 1);
-    }
-    const Mesh mesh = parse_obj(text + face + "\n", "spiral.obj");
-    // The shoelace area of the outline as loaded, which the triangles must cover: rounding to float,
-    // and tinyobjloader's parser (14 of these corners come out an ulp off), move it by up to 1e-5.
+    const Mesh mesh = parse_obj(face_obj(corners), "spiral.obj");
     ASSERT_EQ(mesh.positions.size(), corners.size());
-    double twice = 0;
-    for (size_t i = 0; i < corners.size(); ++i) {
-        const glm::dvec3 a = mesh.positions[i], b = mesh.positions[(i + 1) % corners.size()];
-        twice += a.x * b.y - b.x * a.y;
-    }
-    ASSERT_GT(twice, 0) << "the corners should run counter-clockwise";
+    const double area = outline_area(mesh, corners.size());
+    ASSERT_GT(area, 0) << "the corners should run counter-clockwise";
     EXPECT_EQ(mesh.triangle_count(), corners.size() - 2);
-    expect_planar_tiling(mesh, twice / 2);
+    expect_planar_tiling(mesh, area);
+}
+
+// A convex face is the fan from its first corner, whatever its size (its corners are never tested
+// against its ears, having no reflex corner among them).
+TEST(Obj, ConvexFaceIsTheFanFromItsFirstCorner) {
+    const int n = 1000;
+    std::vector<glm::dvec2> corners;
+    for (int i = 0; i < n; ++i) corners.push_back({std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n)});
+    const Mesh mesh = parse_obj(face_obj(corners), "circle.obj");
+    ASSERT_EQ(mesh.triangle_count(), size_t(n - 2));
+    for (uint32_t t = 0; t < n - 2; ++t) {
+        EXPECT_EQ(mesh.indices[3 * t], 0u);
+        EXPECT_EQ(mesh.indices[3 * t + 1], t + 1);
+        EXPECT_EQ(mesh.indices[3 * t + 2], t + 2);
+    }
+}
+
+// A square with a square hole, joined to it by a slit whose two sides share their corners' positions
+// (a "keyhole", as exporters write holes in one face): the ears must keep out of the hole, though the
+// corners that block them there are repeated, convex, copies of others.
+TEST(Obj, KeyholeFaceTilesAroundItsHole) {
+    const std::vector<glm::dvec2> corners{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 2}, {1, 2}, {1, 3}, {3, 3},
+                                          {3, 1}, {1, 1}, {1, 2}, {0, 2}};
+    const Mesh mesh = parse_obj(face_obj(corners), "keyhole.obj");
+    EXPECT_EQ(mesh.triangle_count(), corners.size() - 2);
+    expect_planar_tiling(mesh, 16.0 - 4.0);
+}
+
+// A star of 2000 corners, every other one reflex.
+TEST(Obj, StarFaceIsTiledWhole) {
+    const int n = 2000;
+    std::vector<glm::dvec2> corners;
+    for (int i = 0; i < n; ++i) {
+        const double r = i % 2 ? 0.9 : 1.0, t = 2 * M_PI * i / n;
+        corners.push_back(r * glm::dvec2(std::cos(t), std::sin(t)));
+    }
+    const Mesh mesh = parse_obj(face_obj(corners), "star.obj");
+    ASSERT_EQ(mesh.positions.size(), corners.size());
+    EXPECT_EQ(mesh.triangle_count(), corners.size() - 2);
+    expect_planar_tiling(mesh, outline_area(mesh, corners.size()));
 }
 
 TEST(Obj, NormalsAreLoadedPerPositionNormalPair) {

@@ -218,9 +218,21 @@ void triangulate(const std::vector<glm::dvec3>& p, std::vector<uint32_t>& out) {
     // Newell's normal: the polygon's facing, robust to collinear corners and slight non-planarity.
     glm::dvec3 normal(0);
     for (size_t i = 0; i < p.size(); ++i) normal += glm::cross(p[i], p[(i + 1) % p.size()]);
+    auto convex = [&](uint32_t a, uint32_t b, uint32_t c) { return glm::dot(glm::cross(p[b] - p[a], p[c] - p[b]), normal) > 0; };
 
     std::vector<uint32_t> left(p.size());
     std::iota(left.begin(), left.end(), 0u);
+    // Whether the corner at left[at] is reflex or flat between its neighbours in `left`.
+    auto reflex_at = [&](size_t at) {
+        const size_t n = left.size();
+        return !convex(left[(at + n - 1) % n], left[at], left[(at + 1) % n]);
+    };
+    // Only a corner that is not convex can lie in a candidate ear of a simple polygon (mapbox's earcut
+    // tests only those too), so only those are tested: a convex face of n corners takes n tests, not
+    // n². A cut changes only the two corners beside it, which are looked at again.
+    std::vector<uint32_t> reflex;
+    for (size_t at = 0; at < left.size(); ++at)
+        if (reflex_at(at)) reflex.push_back(left[at]);
     // The search for the next ear starts where the last one was cut, where a new ear most often is:
     // starting from the first corner each time made a long spiral-shaped face cubic in its corners.
     size_t start = 0;
@@ -231,17 +243,22 @@ void triangulate(const std::vector<glm::dvec3>& p, std::vector<uint32_t>& out) {
             const size_t k = (start + step) % m;
             const size_t i = (k + 1) % m;
             const uint32_t a = left[k], b = left[i], c = left[(i + 1) % m];
-            if (!(glm::dot(glm::cross(p[b] - p[a], p[c] - p[b]), normal) > 0)) continue;  // reflex or flat
-            bool blocked = false;
-            for (size_t j = 0; j < m && !blocked; ++j) {
-                const uint32_t q = left[j];
-                blocked = q != a && q != b && q != c && inside_or_on(p[a], p[b], p[c], p[q], normal);
-            }
+            if (!convex(a, b, c)) continue;
+            const bool blocked = std::any_of(reflex.begin(), reflex.end(), [&](uint32_t q) {
+                return q != a && q != b && q != c && inside_or_on(p[a], p[b], p[c], p[q], normal);
+            });
             if (blocked) continue;
             out.insert(out.end(), {a, b, c});
             left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
             start = i == 0 ? k - 1 : k;  // where corner a now is
             clipped = true;
+            // a and c have new neighbours: each is in `reflex` exactly when it is not convex now.
+            for (size_t at : {start, (start + 1) % left.size()}) {
+                const bool now = reflex_at(at);
+                const auto found = std::find(reflex.begin(), reflex.end(), left[at]);
+                if (now && found == reflex.end()) reflex.push_back(left[at]);
+                if (!now && found != reflex.end()) reflex.erase(found);
+            }
         }
         if (!clipped) break;
     }
