@@ -128,9 +128,9 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
     const bool smooth_all = crease_angle_deg >= 180;
     const double min_dot = std::cos(glm::radians(std::clamp(crease_angle_deg, 0.0, 180.0))) - 1e-12;
 
-    const auto corner_normal = [&](size_t c) -> glm::vec3 {
-        const Face& own = faces[c / 3];
-        const uint32_t group = inc.group_of_vertex[mesh.indices[c]];
+    // The normal at a position (a group of welded vertices) from the faces around it that count for a
+    // corner of face `own`; every face where `own` is null.
+    const auto group_normal = [&](uint32_t group, const Face* own) -> glm::vec3 {
         glm::dvec3 sum(0);
         double total = 0;
         const Face* first = nullptr;
@@ -139,7 +139,7 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
             const Face& face = faces[other / 3];
             if (!face.usable) continue;
             // A degenerate corner has no direction of its own to compare with, so it takes all faces.
-            if (!smooth_all && own.usable && glm::dot(face.normal, own.normal) < min_dot) continue;
+            if (own && own->usable && glm::dot(face.normal, own->normal) < min_dot) continue;
             if (!first) first = &face;
             sum += weight[other] * face.normal;
             total += weight[other];
@@ -149,6 +149,16 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
         if (length > 1e-12 * total) return glm::vec3(sum / length);
         if (first) return glm::vec3(first->normal);
         return {0, 0, 1};
+    };
+    // At 180 a corner's normal depends on its position alone, so each position's is summed once: else
+    // a position that k faces share costs k² (the middle of a large polygon's fan: 9000 corners took
+    // 0.4 s). Below 180 each corner sums its own.
+    std::vector<glm::vec3> smooth;
+    if (smooth_all)
+        for (uint32_t g = 0; g + 1 < inc.start.size(); ++g) smooth.push_back(group_normal(g, nullptr));
+    const auto corner_normal = [&](size_t c) -> glm::vec3 {
+        const uint32_t group = inc.group_of_vertex[mesh.indices[c]];
+        return smooth_all ? smooth[group] : group_normal(group, &faces[c / 3]);
     };
 
     // Each corner's normal goes to its vertex. The first normal a vertex gets keeps its index; a corner
