@@ -91,6 +91,14 @@ TEST_F(GpuTest, AnObjectPastTheLargestAllocationIsRefusedByName) {
     EXPECT_EQ(renderer_error(small, scene, small_target()),
               "objects[0]: its mesh of 3968 triangles needs 48 KiB of vertices and 93 KiB of indices (each triangle's twice, for "
               "the cull), each in one allocation, and this device allows at most 92 KiB");
+    // An OBJ's mesh is named by its file too: the icosahedron's 20 triangles need 480 bytes of indices,
+    // and a 4x4 target 256 bytes.
+    const PreparedScene obj = prepare_obj(test::data_dir() + "/icosahedron.obj");
+    RenderOptions tiny = small_target();
+    tiny.width = tiny.height = 4;
+    small.max_allocation = 479;
+    const std::string message = renderer_error(small, obj, tiny);
+    EXPECT_EQ(message.substr(0, 55), "objects[0] (icosahedron.obj): its mesh of 20 triangles ") << message;
 }
 
 TEST_F(GpuTest, AScenePastTheAllocationCountIsRefusedByName) {

@@ -51,11 +51,20 @@ MeshData mesh_data(const PreparedObject& object, Shading shading) {
     return d;
 }
 
+// How a message names object i: "objects[3]", or "objects[0] (bunny.obj)" where its mesh is read from
+// a file (an OBJ rendered on its own is a scene of that one object).
+std::string object_place(const PreparedScene& scene, size_t i) {
+    std::string place = "objects[" + std::to_string(i) + "]";
+    if (i < scene.scene.objects.size() && scene.scene.objects[i].mesh.primitive == Primitive::File)
+        place += " (" + scene.scene.objects[i].mesh.file.filename().string() + ")";
+    return place;
+}
+
 // Gives each mesh with triangles its block and its place in it, filling a block with consecutive
 // meshes while its vertices and its indices (both halves) each fit one allocation and a draw can
 // address them (vertexOffset is an int32_t, firstIndex a uint32_t). Returns the number of blocks;
 // throws InputError for a mesh that does not fit a block of its own.
-uint32_t place_meshes(std::vector<MeshData>& meshes, VkDeviceSize max_allocation) {
+uint32_t place_meshes(std::vector<MeshData>& meshes, const PreparedScene& scene, VkDeviceSize max_allocation) {
     struct Fill {
         VkDeviceSize vertex_bytes = 0, index_bytes = 0;
         uint64_t vertices = 0, indices = 0;
@@ -71,7 +80,7 @@ uint32_t place_meshes(std::vector<MeshData>& meshes, VkDeviceSize max_allocation
         if (m.count == 0) continue;
         const Fill own{m.vertex_bytes, 2 * VkDeviceSize(m.count) * sizeof(uint32_t), meshes[i].vertex_count, 2 * uint64_t(m.count)};
         if (!fits(own))
-            throw InputError("objects[" + std::to_string(i) + "]: its mesh of " + std::to_string(m.count / 3) + " triangles needs " +
+            throw InputError(object_place(scene, i) + ": its mesh of " + std::to_string(m.count / 3) + " triangles needs " +
                              bytes_text(own.vertex_bytes, true) + " of vertices and " + bytes_text(own.index_bytes, true) +
                              " of indices (each triangle's twice, for the cull), each in one allocation, and this device allows at most " +
                              bytes_text(max_allocation, false));
@@ -239,7 +248,7 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
         meshes.push_back(mesh_data(o, shading));
         meshes.back().mesh.draw = draw_data(o, uint32_t(meshes.size() - 1));
     }
-    const uint32_t blocks = place_meshes(meshes, ctx.max_allocation);
+    const uint32_t blocks = place_meshes(meshes, scene, ctx.max_allocation);
     // Many GPUs allow 4096 allocations in all (lavapipe 2^32 - 1). Blocks make a scene that needs more
     // unlikely, but one that does is refused by name, with room left for the scene's own two buffers
     // and for the targets and readbacks beside it, instead of failing inside vkAllocateMemory.
