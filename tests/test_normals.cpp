@@ -121,6 +121,31 @@ TEST(VertexNormals, GenerousCreaseLeavesASmoothMeshAlone) {
     EXPECT_EQ(creased.normals, smooth.normals);
 }
 
+TEST(VertexNormals, ALargeFanInATiltedPlaneHasItsPlanesNormalBelowTheCrease) {
+    // 500 triangles around one centre (the middle of a large polygon, as the OBJ reader fans it), in a
+    // plane whose normal is n: every face is within any crease of every other, so every vertex normal,
+    // the centre's too, is n, and no vertex is split.
+    const glm::dvec3 n = glm::normalize(glm::dvec3(1, 2, 3));
+    const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(0, 0, 1))), w = glm::cross(n, u);
+    const int k = 500;
+    Mesh fan;
+    fan.positions.emplace_back(0, 0, 0);
+    for (int i = 0; i < k; ++i) {
+        const double a = 2 * kPi * i / k;
+        fan.positions.emplace_back(glm::vec3(std::cos(a) * u + std::sin(a) * w));
+    }
+    for (int i = 0; i < k; ++i) fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % k)});
+    for (double crease : {30.0, 1.0}) {
+        Mesh mesh = fan;
+        compute_vertex_normals(mesh, NormalMode::Angle, crease);
+        ASSERT_EQ(mesh.positions.size(), fan.positions.size()) << crease;
+        // The corners are floats, each up to sqrt(3) * 2^-24 from the plane, on triangles whose shortest
+        // edge is 2 sin(pi / 500) = 0.0126: each face's normal is tilted by up to about 2 * 1.03e-7 /
+        // 0.0126 = 1.6e-5 rad, and so is their average.
+        for (const glm::vec3& normal : mesh.normals) expect_near(normal, n, 2e-5);
+    }
+}
+
 TEST(VertexNormals, CubeSmoothedAtCrease180PointsAlongTheDiagonals) {
     // With angle weights each of a corner's three faces adds 90 degrees, however its square is split.
     for (double crease : {180.0, 91.0}) {

@@ -150,15 +150,35 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
         if (first) return glm::vec3(first->normal);
         return {0, 0, 1};
     };
-    // At 180 a corner's normal depends on its position alone, so each position's is summed once: else
-    // a position that k faces share costs k² (the middle of a large polygon's fan: 9000 corners took
-    // 0.4 s). Below 180 each corner sums its own.
-    std::vector<glm::vec3> smooth;
-    if (smooth_all)
-        for (uint32_t g = 0; g + 1 < inc.start.size(); ++g) smooth.push_back(group_normal(g, nullptr));
+    // Where every corner at a position counts every face there, the corners' normals are the same, and
+    // the position's is summed once: else a position that k faces share costs k² (the middle of a large
+    // polygon's fan: 9000 corners took 0.4 s). That is so at 180, and below it where the faces there all
+    // lie within half the crease (less a margin far above rounding) of their mean direction, since then
+    // every two of them are within the crease. Elsewhere (a crease that splits) each corner sums its own.
+    const double half_crease = glm::radians(std::clamp(crease_angle_deg, 0.0, 180.0)) / 2 - 1e-6;
+    const auto every_face_counts = [&](uint32_t group) {
+        if (smooth_all) return true;
+        if (half_crease <= 0) return false;
+        glm::dvec3 mean(0);
+        for (uint32_t i = inc.start[group]; i < inc.start[group + 1]; ++i)
+            if (faces[inc.corners[i] / 3].usable) mean += faces[inc.corners[i] / 3].normal;
+        const double length = glm::length(mean);
+        if (!(length > 0.5)) return false;  // too short a sum to divide by: the corners sum their own
+        const double min_cos = std::cos(half_crease);
+        for (uint32_t i = inc.start[group]; i < inc.start[group + 1]; ++i) {
+            const Face& face = faces[inc.corners[i] / 3];
+            if (face.usable && glm::dot(face.normal, mean / length) < min_cos) return false;
+        }
+        return true;
+    };
+    const size_t groups = inc.start.size() - 1;
+    std::vector<glm::vec3> shared(groups);
+    std::vector<bool> whole(groups);
+    for (uint32_t g = 0; g < groups; ++g)
+        if ((whole[g] = every_face_counts(g))) shared[g] = group_normal(g, nullptr);
     const auto corner_normal = [&](size_t c) -> glm::vec3 {
         const uint32_t group = inc.group_of_vertex[mesh.indices[c]];
-        return smooth_all ? smooth[group] : group_normal(group, &faces[c / 3]);
+        return whole[group] ? shared[group] : group_normal(group, &faces[c / 3]);
     };
 
     // Each corner's normal goes to its vertex. The first normal a vertex gets keeps its index; a corner
