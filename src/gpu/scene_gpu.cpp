@@ -60,21 +60,25 @@ std::string object_place(const PreparedScene& scene, size_t i) {
     return place;
 }
 
+// What a block holds, or one mesh of it takes.
+struct Fill {
+    VkDeviceSize vertex_bytes = 0, index_bytes = 0;
+    uint64_t vertices = 0, indices = 0;
+};
+Fill operator+(const Fill& a, const Fill& b) {
+    return {a.vertex_bytes + b.vertex_bytes, a.index_bytes + b.index_bytes, a.vertices + b.vertices, a.indices + b.indices};
+}
+
 // Gives each mesh with triangles its block and its place in it, filling a block with consecutive
 // meshes while its vertices and its indices (both halves) each fit one allocation and a draw can
-// address them (vertexOffset is an int32_t, firstIndex a uint32_t). Returns the number of blocks;
+// address them (vertexOffset is an int32_t, firstIndex a uint32_t). Returns what each block holds;
 // throws InputError for a mesh that does not fit a block of its own.
-uint32_t place_meshes(std::vector<MeshData>& meshes, const PreparedScene& scene, VkDeviceSize max_allocation) {
-    struct Fill {
-        VkDeviceSize vertex_bytes = 0, index_bytes = 0;
-        uint64_t vertices = 0, indices = 0;
-    };
+std::vector<Fill> place_meshes(std::vector<MeshData>& meshes, const PreparedScene& scene, VkDeviceSize max_allocation) {
     auto fits = [max_allocation](const Fill& f) {
         return f.vertex_bytes <= max_allocation && f.index_bytes <= max_allocation && f.vertices <= uint64_t(INT32_MAX) &&
                f.indices <= uint64_t(UINT32_MAX);
     };
-    uint32_t blocks = 0;
-    Fill fill;
+    std::vector<Fill> blocks;
     for (size_t i = 0; i < meshes.size(); ++i) {
         GpuMesh& m = meshes[i].mesh;
         if (m.count == 0) continue;
@@ -84,35 +88,24 @@ uint32_t place_meshes(std::vector<MeshData>& meshes, const PreparedScene& scene,
                              bytes_text(own.vertex_bytes, true) + " of vertices and " + bytes_text(own.index_bytes, true) +
                              " of indices (each triangle's twice, for the cull), each in one allocation, and this device allows at most " +
                              bytes_text(max_allocation, false));
-        Fill grown{fill.vertex_bytes + own.vertex_bytes, fill.index_bytes + own.index_bytes, fill.vertices + own.vertices,
-                   fill.indices + own.indices};
-        if (blocks == 0 || !fits(grown)) {
-            ++blocks;
-            fill = Fill{};
-            grown = own;
-        }
-        m.block = blocks - 1;
+        if (blocks.empty() || !fits(blocks.back() + own)) blocks.emplace_back();
+        Fill& fill = blocks.back();
+        m.block = uint32_t(blocks.size() - 1);
         m.base_vertex = int32_t(fill.vertices);
         m.base_index = uint32_t(fill.indices);
         m.first = m.base_index;
-        fill = grown;
+        fill = fill + own;
     }
     return blocks;
 }
 
 // Creates the blocks and copies each mesh into its place: its vertices, and its indices into both
 // halves. Each mesh's vertices are let go once copied.
-void upload_blocks(const Context& ctx, GpuScene& g, std::vector<MeshData>& meshes, uint32_t blocks) {
-    std::vector<VkDeviceSize> vertex_bytes(blocks, 0), index_bytes(blocks, 0);
-    for (const MeshData& d : meshes) {
-        if (d.mesh.count == 0) continue;
-        vertex_bytes[d.mesh.block] += d.mesh.vertex_bytes;
-        index_bytes[d.mesh.block] += 2 * VkDeviceSize(d.mesh.count) * sizeof(uint32_t);
-    }
-    for (uint32_t b = 0; b < blocks; ++b) {
+void upload_blocks(const Context& ctx, GpuScene& g, std::vector<MeshData>& meshes, const std::vector<Fill>& blocks) {
+    for (const Fill& b : blocks) {
         g.blocks.emplace_back();
-        g.blocks.back().vertices = create_buffer(ctx, vertex_bytes[b], VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-        g.blocks.back().indices = create_buffer(ctx, index_bytes[b], VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        g.blocks.back().vertices = create_buffer(ctx, b.vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        g.blocks.back().indices = create_buffer(ctx, b.index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     }
     for (MeshData& d : meshes) {
         const GpuMesh& m = d.mesh;
@@ -248,14 +241,14 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
         meshes.push_back(mesh_data(o, shading));
         meshes.back().mesh.draw = draw_data(o, uint32_t(meshes.size() - 1));
     }
-    const uint32_t blocks = place_meshes(meshes, scene, ctx.max_allocation);
+    const std::vector<Fill> blocks = place_meshes(meshes, scene, ctx.max_allocation);
     // Many GPUs allow 4096 allocations in all (lavapipe 2^32 - 1). Blocks make a scene that needs more
     // unlikely, but one that does is refused by name, with room left for the scene's own two buffers
     // and for the targets and readbacks beside it, instead of failing inside vkAllocateMemory.
     const uint64_t limit = ctx.properties.limits.maxMemoryAllocationCount;
-    if (2 * uint64_t(blocks) + kAllocationsBesideMeshes > limit)
-        throw InputError("the scene's meshes need " + std::to_string(2 * uint64_t(blocks)) + " memory allocations (" +
-                         std::to_string(blocks) + " blocks of vertices and indices, of at most " + bytes_text(ctx.max_allocation, false) +
+    if (2 * uint64_t(blocks.size()) + kAllocationsBesideMeshes > limit)
+        throw InputError("the scene's meshes need " + std::to_string(2 * uint64_t(blocks.size())) + " memory allocations (" +
+                         std::to_string(blocks.size()) + " blocks of vertices and indices, of at most " + bytes_text(ctx.max_allocation, false) +
                          " each), and this device allows " + std::to_string(limit) + " in all, " +
                          std::to_string(kAllocationsBesideMeshes) + " of them kept for the rest");
     GpuScene g;
