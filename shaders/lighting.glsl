@@ -4,9 +4,9 @@
 //   I = sum over lights of  la*ma + ld*md*max(N.L, 0) + ls*ms*max(V.R, 0)^n,   R = 2(N.L)N - L
 //
 // with no specular where N.L <= 0. Blinn-Phong (beyond the seed) replaces V.R by N.H, H = normalize(L+V).
-// The sum is not clamped here: each variant clamps once, at the end. Blinn-Phong computes its N.L and
-// N.H as cosines of vectors it never normalises (cosine(), below); the oracle takes the textbook's
-// unit vectors, so the tests check that the two agree.
+// The sum is not clamped here: each variant clamps once, at the end. The shader takes its cosines
+// from vectors it never normalises (illuminate(), below); the oracle takes the textbook's unit
+// vectors, so the tests check that the two agree.
 #include "scene.glsl"
 
 // normalize() of a zero vector is undefined in GLSL (NaN on most drivers); a zero vector stays zero,
@@ -37,61 +37,80 @@ float specular_power(float x, float n) {
     return power;
 }
 
-// The cosine of the angle between a and b: dot(normalize(a), normalize(b)) with one square root and
-// one division where normalising both takes two of each. lavapipe compiles each inversesqrt as a
-// vsqrtps and a vdivps, the slowest instructions of a pixel; this way Blinn-Phong's pixel takes two
-// divisions instead of four (one for N.L, one for N.H), and square roots for |to_light| and |to_eye|.
-// 0 where either is zero, as with safe_normalize().
-float cosine(vec3 a, vec3 b) {
-    float len2 = dot(a, a) * dot(b, b);
-    return len2 > 0.0 ? dot(a, b) * inversesqrt(len2) : 0.0;
-}
-
 // P to the light, not normalised. Point: position - P; directional: -direction.
 vec3 light_vector(LightData light, vec3 P) {
     return light.position.xyz - P * light.position.w;
 }
 
+// x where it is positive, 1 elsewhere (zero, or NaN): a denominator that is safe to divide by. Each
+// cosine below is zero over zero where a length is zero (N.l is 0 where |N||l| is), so with this it
+// comes out 0, not NaN.
+float divisor(float x) {
+    return x > 0.0 ? x : 1.0;
+}
+
 // The model at world-space point P with normal N, of any length, for one object's material.
+//
+// The cosines come from dot products of vectors that are never normalised: with l the vector to the
+// light and e the vector to the eye,
+//   N.L = (N.l) / (|N||l|)
+//   V.R = (2 (N.l)(N.e) - (l.e)(N.N)) / ((N.N) |l||e|)   (R = 2(N.L)N - L, expanded)
+//   N.H = (N.h) / (|N||h|),  h = |e| l + |l| e              (|l||e| (L + V))
+// lavapipe compiles a division and a square root to its slowest instructions (vdivps, vsqrtps; an
+// inversesqrt is one of each). Normalising N, V and L took three of each for a one-light pixel.
+// Phong's two cosines share one division, so it takes one, and two square roots; Blinn-Phong takes
+// two divisions and four square roots, as when it normalised nothing but its two cosines. Where |N|, |l| or |e| is zero (a degenerate normal, a light
+// or the eye at P) the cosines that need it are 0, as normalising the zero vector to zero made them:
+// ambient only, or no specular.
 vec3 illuminate(vec3 P, vec3 N, Material material) {
     vec3 ma = material.ambient.rgb;
     vec3 md = material.diffuse.rgb;
     vec3 ms = material.specular.rgb;
     float n = material.specular.w;
-    // Blinn-Phong reads only the unnormalised vectors (to_eye, to_light, N) and eye_distance, the
-    // other variants only the unit ones (V, L, unit_N); with BLINN a constant, what a pipeline does
-    // not read is not compiled. The eye's distance is the same for every light, so it is taken once.
-    vec3 to_eye = scene_eye() - P;
-    float eye_distance = length(to_eye);
-    vec3 V = safe_normalize(to_eye);
-    vec3 unit_N = safe_normalize(N);
+    const bool specular = (TERMS & SHADELAB_TERM_SPECULAR) != 0;
+    vec3 e = scene_eye() - P;
+    float NN = dot(N, N);
+    float ee = dot(e, e);
+    float Ne = dot(N, e);
+    // For Phong with one light, |N||l| and |l||e| are a square root each; otherwise |N| and |e| are
+    // taken once and |l| once a light (LIGHT_COUNT and BLINN are constants: what a pipeline does not
+    // use is not compiled).
+    float N_len = sqrt(NN);
+    float e_len = sqrt(ee);
     vec3 I = vec3(0.0);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightData light = scene_light(i);
         vec3 la = light.ambient.rgb;
         vec3 ld = light.diffuse.rgb;
         vec3 ls = light.specular.rgb;
-        vec3 to_light = light_vector(light, P);
-        vec3 L = safe_normalize(to_light);
-        float NdotL = BLINN ? cosine(N, to_light) : dot(unit_N, L);
+        vec3 l = light_vector(light, P);
+        float ll = dot(l, l);
+        float Nl = dot(N, l);
+        float l_len = sqrt(ll);
+        const bool one = LIGHT_COUNT == 1;
+        float N_l = one ? sqrt(NN * ll) : N_len * l_len;  // |N||l|
+        float l_e = one ? sqrt(ll * ee) : l_len * e_len;  // |l||e|
+        float NdotL, base;
+        if (BLINN) {
+            // Two divisions. Sharing one, or |e| h (a square root fewer), measured no faster, and
+            // |N||e h| overflows a float in scenes a thousand times smaller (10^6 units, not 10^9).
+            vec3 h = e_len * l + l_len * e;
+            NdotL = Nl / divisor(N_l);
+            base = dot(N, h) / divisor(sqrt(NN * dot(h, h)));
+        } else {
+            // One division for both (for N.L alone where no specular is drawn).
+            float below = specular ? divisor(NN * l_e) : 1.0;
+            float reciprocal = 1.0 / (divisor(N_l) * below);
+            NdotL = Nl * below * reciprocal;
+            base = (2.0 * Nl * Ne - dot(l, e) * NN) * divisor(N_l) * reciprocal;
+        }
         if ((TERMS & SHADELAB_TERM_AMBIENT) != 0)
             I += la * ma;
         if (NdotL > 0.0) {
             if ((TERMS & SHADELAB_TERM_DIFFUSE) != 0)
                 I += ld * md * NdotL;
-            if ((TERMS & SHADELAB_TERM_SPECULAR) != 0) {
-                float base;
-                if (BLINN) {
-                    // L + V times |to_light| |to_eye|: H's direction without normalising L or V. An eye at P
-                    // itself would make it zero where the textbook's H is L, but no pixel is at the eye.
-                    vec3 H = eye_distance * to_light + length(to_light) * to_eye;
-                    base = cosine(N, H);
-                } else {
-                    vec3 R = 2.0 * NdotL * unit_N - L;
-                    base = dot(V, R);
-                }
+            if (specular)
                 I += ls * ms * specular_power(base, n);
-            }
         }
     }
     return I;

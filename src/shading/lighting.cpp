@@ -50,8 +50,8 @@ glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3
         const glm::dvec3 ls = light.ls;
         const glm::dvec3 to_light = light_vector(light, P);
         const glm::dvec3 L = safe_normalize(to_light);
-        // The textbook's unit vectors for every variant: the shader's Blinn-Phong takes cosines of
-        // unnormalised ones instead, and the tests check it against these.
+        // The textbook's unit vectors for every variant: the shader takes its cosines from vectors it
+        // never normalises instead (shaders/lighting.glsl), and the tests check it against these.
         const double NdotL = glm::dot(unit_N, L);
         if (terms & SHADELAB_TERM_AMBIENT)
             I += la * ma;
