@@ -59,9 +59,10 @@ float divisor(float x) {
 // lavapipe compiles a division and a square root to its slowest instructions (vdivps, vsqrtps; an
 // inversesqrt is one of each). Normalising N, V and L took three of each for a one-light pixel.
 // Phong's two cosines share one division, so it takes one, and two square roots; Blinn-Phong takes
-// two divisions and four square roots, as when it normalised nothing but its two cosines. Where |N|, |l| or |e| is zero (a degenerate normal, a light
-// or the eye at P) the cosines that need it are 0, as normalising the zero vector to zero made them:
-// ambient only, or no specular.
+// two divisions and four square roots, as before. Where |N|, |l| or |e| is zero (a degenerate
+// normal, a light or the eye at P) the cosines that need it are 0, as normalising the zero vector to
+// zero made them: ambient only, or no specular. (No pixel is at the eye, and a vertex there has only
+// triangles seen edge-on.)
 vec3 illuminate(vec3 P, vec3 N, Material material) {
     vec3 ma = material.ambient.rgb;
     vec3 md = material.diffuse.rgb;
