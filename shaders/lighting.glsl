@@ -73,9 +73,10 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
     float NN = dot(N, N);
     float ee = dot(e, e);
     float Ne = dot(N, e);
-    // For Phong with one light, |N||l| and |l||e| are a square root each; otherwise |N| and |e| are
-    // taken once and |l| once a light (LIGHT_COUNT and BLINN are constants: what a pipeline does not
-    // use is not compiled).
+    // With one light, |N||l| and |l||e| are a square root each; with more, |N| and |e| are taken
+    // once and |l| once a light. LIGHT_COUNT and BLINN are constants: what a pipeline does not use
+    // (Blinn-Phong reads |e| and |l| but not |l||e|) is not compiled.
+    const bool one = LIGHT_COUNT == 1;
     float N_len = sqrt(NN);
     float e_len = sqrt(ee);
     vec3 I = vec3(0.0);
@@ -88,7 +89,6 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
         float ll = dot(l, l);
         float Nl = dot(N, l);
         float l_len = sqrt(ll);
-        const bool one = LIGHT_COUNT == 1;
         float N_l = one ? sqrt(NN * ll) : N_len * l_len;  // |N||l|
         float l_e = one ? sqrt(ll * ee) : l_len * e_len;  // |l||e|
         float NdotL, base;
