@@ -7,6 +7,7 @@
 #include "compare/sweep.h"
 #include "gpu_test_env.h"
 #include "render/auto_tessellation.h"
+#include "util/error.h"
 
 namespace shadelab {
 namespace {
@@ -112,6 +113,59 @@ TEST_F(CompareTest, AutoTessellationMeetsItsTargetOnTheBuiltInScenes) {
             }
         }
     }
+}
+
+// What a configuration fails on reaches the user named with the scene, the variant and the level, or
+// the reference it was making: the renderer's own message names only the object. The device's
+// largest allocation is lowered on a copy of the test context, as in test_device_limits.cpp.
+TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
+    auto error_of = [](auto&& work) -> std::string {
+        try {
+            work();
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        ADD_FAILURE() << "accepted what the device cannot hold";
+        return "";
+    };
+    SweepSettings small_target = settings();
+    small_target.width = 64;
+    small_target.height = 48;  // a 48 KiB float target
+    Context small = test::gpu();
+    // The highlight sphere at level 64 is 64 segments by 32 rings: 3968 triangles, whose indices take
+    // 95,232 bytes in the cull's two halves.
+    small.max_allocation = 95'231;
+    const SweepScene highlight = builtin("highlight");
+    const Reference ref = make_reference(test::gpu(), highlight, variant(Shading::Phong), small_target);
+    Shot shot;
+    EXPECT_EQ(error_of([&] { measure(small, highlight, variant(Shading::Phong), 64, ref, small_target, shot); }),
+              "built-in scene highlight, phong at tessellation 64: objects[0]: its mesh of 3968 triangles needs 48 KiB of "
+              "vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one allocation, and this device "
+              "allows at most 92 KiB");
+
+    // A scene given by its file is named by its path; an analytic reference by its lighting model.
+    const std::string path = test::output_dir() + "/compare-limits.json";
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(R"({"objects": [{"mesh": {"primitive": "sphere"}}]})", f);
+    std::fclose(f);
+    const SweepScene user = load_sweep_scene(path);
+    small.max_allocation = 1024;
+    EXPECT_EQ(error_of([&] { make_reference(small, user, variant(Shading::BlinnPhong), small_target); }),
+              path + ", the analytic blinn-phong reference: --size 64x48: its colour target needs 48 KiB in one allocation, "
+                     "and this device allows at most 1 KiB");
+
+    // A mesh without an analytic form is referred to Phong at the finest level times the factor:
+    // 8 x 4 = 32 splits each of the icosahedron's 20 triangles into 16, and 320 triangles' indices
+    // take 7,680 bytes; a 4x4 target is 256.
+    SweepSettings tiny = small_target;
+    tiny.width = tiny.height = 4;
+    tiny.finest_level = 8;
+    small.max_allocation = 7'679;
+    EXPECT_EQ(error_of([&] { make_reference(small, builtin("obj-icosahedron"), variant(Shading::Gouraud), tiny); }),
+              "built-in scene obj-icosahedron, the phong reference at tessellation 32: objects[0] (icosahedron.obj): its mesh "
+              "of 320 triangles needs 8 KiB of vertices and 8 KiB of indices (each triangle's twice, for the cull), each in "
+              "one allocation, and this device allows at most 7 KiB");
 }
 
 } // namespace

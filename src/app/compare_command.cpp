@@ -244,7 +244,7 @@ int run_compare(const CompareArgs& a) {
         // The arc turns the first light of the first scene, which must be a point light.
         const PreparedScene first = prepare_at_level(scenes.front(), 8);
         if (first.scene.lights.empty() || first.scene.lights[0].type != LightType::Point) {
-            std::fprintf(stderr, "shadelab: no light arc: the first light of %s is not a point light\n", scenes.front().name.c_str());
+            std::fprintf(stderr, "shadelab: no light arc: the first light of %s is not a point light\n", scenes.front().source.c_str());
             stability = false;
         }
     }

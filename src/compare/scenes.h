@@ -14,6 +14,7 @@ struct SweepScene {
     Scene scene;                   // objects' tessellations are overwritten per level
     std::filesystem::path obj;     // set for an OBJ scene (framed by prepare_obj)
     std::string purpose;           // what failure it exposes, for the report
+    std::string source;            // for messages: the file given, or "built-in scene NAME"
 };
 
 // The built-in set, each chosen to expose one failure. The OBJ is written into `work_dir` first.

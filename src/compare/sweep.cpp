@@ -56,10 +56,21 @@ Variant reference_model(const Variant& v) {
     return m;
 }
 
-} // namespace
+// Runs `work`. An InputError or EnvironmentError from it (a mesh past the device's largest
+// allocation, an out-of-memory) is thrown again with `where` in front: a sweep of several scenes,
+// variants and levels must say which one failed, and the renderer knows none of them.
+template <class Work>
+auto labelled(const std::string& where, Work&& work) -> decltype(work()) {
+    try {
+        return work();
+    } catch (const InputError& e) {
+        throw InputError(where + ": " + e.what());
+    } catch (const EnvironmentError& e) {
+        throw EnvironmentError(where + ": " + e.what());
+    }
+}
 
-Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& s) {
-    const Variant model = reference_model(variant);
+Reference reference_of(Context& ctx, const SweepScene& scene, const Variant& model, const SweepSettings& s) {
     Reference ref;
     if (analytic(scene)) {
         const PreparedScene boxes = reference_scene(prepare_at_level(scene, 8));
@@ -75,8 +86,8 @@ Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& v
     return ref;
 }
 
-Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
-            const SweepSettings& s, Shot& shot) {
+Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+                const SweepSettings& s, Shot& shot) {
     const PreparedScene prepared = prepare_at_level(scene, level);
     Row row;
     row.scene = scene.name;
@@ -115,6 +126,22 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int l
     return row;
 }
 
+} // namespace
+
+Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& s) {
+    const Variant model = reference_model(variant);
+    const std::string where = analytic(scene) ? ", the analytic " + model.name + " reference"
+                                              : ", the " + model.name + " reference at tessellation " +
+                                                    std::to_string(s.finest_level * s.reference_factor);
+    return labelled(scene.source + where, [&] { return reference_of(ctx, scene, model, s); });
+}
+
+Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+            const SweepSettings& s, Shot& shot) {
+    return labelled(scene.source + ", " + variant.name + " at tessellation " + std::to_string(level),
+                    [&] { return measure_one(ctx, scene, variant, level, reference, s, shot); });
+}
+
 namespace {
 
 // Specular-only pictures of `scene` for each light position, through one renderer whose uniforms
@@ -124,8 +151,14 @@ std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene
     Coverage coverage;
     {
         Renderer r = create_renderer(ctx, scene, ids);
-        render_frames(r, 1);
-        const Readback back = read_back(r);
+        Readback back;
+        try {
+            render_frames(r, 1);
+            back = read_back(r);
+        } catch (...) {
+            destroy_renderer(r);
+            throw;
+        }
         destroy_renderer(r);
         coverage.resize(back.ids.size());
         for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
@@ -183,13 +216,8 @@ StabilitySeries summarise(const std::string& name, const std::vector<double>& an
     return s;
 }
 
-} // namespace
-
-std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
-                                         int steps, double arc_deg, const SweepSettings& s) {
-    const PreparedScene prepared = prepare_at_level(scene, level);
-    if (prepared.scene.lights.empty() || prepared.scene.lights[0].type != LightType::Point)
-        throw InputError(scene.name + ": --sweep-light needs a point light first in the scene");
+std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, const PreparedScene& prepared,
+                                       const std::vector<Variant>& variants, int steps, double arc_deg, const SweepSettings& s) {
     const glm::dvec3 eye = prepared.scene.camera.eye, p0 = prepared.scene.lights[0].position;
     std::vector<double> angles;
     std::vector<glm::dvec3> positions;
@@ -222,6 +250,17 @@ std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, 
         out.push_back(summarise(v.name, angles, h, references[model.shading]));
     }
     return out;
+}
+
+} // namespace
+
+std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
+                                         int steps, double arc_deg, const SweepSettings& s) {
+    const PreparedScene prepared = prepare_at_level(scene, level);
+    if (prepared.scene.lights.empty() || prepared.scene.lights[0].type != LightType::Point)
+        throw InputError(scene.source + ": --sweep-light needs a point light first in the scene");
+    return labelled(scene.source + ", the light arc at tessellation " + std::to_string(level),
+                    [&] { return light_arc(ctx, scene, prepared, variants, steps, arc_deg, s); });
 }
 
 } // namespace shadelab
