@@ -430,6 +430,46 @@ TEST_F(GpuTest, EightBitTargetHoldsTheFloatPictureRounded) {
     }
 }
 
+// A mapped target (RenderOptions::mapped_target, what render, compare and these tests use) is read
+// where the frame was drawn; without it the frame is copied to a readback buffer (the viewer's path,
+// and any device that cannot render into a linear image). Both must read the same picture and IDs, in
+// float and in 8 bits, at a width whose rows lavapipe pads (67 float texels: 1,072 bytes a row) and one
+// whose rows it does not.
+TEST_F(GpuTest, AMappedTargetReadsTheSamePictureAsACopy) {
+    const PreparedScene scene = prepare_scene(default_scene());
+    bool padded = false;
+    for (const VkExtent2D size : {VkExtent2D{64, 48}, VkExtent2D{67, 45}})
+        for (const VkFormat format : {kColorFormat, kColorFormat8})
+            for (Shading s : kAllShadings) {
+                SCOPED_TRACE(std::string(to_string(s)) + " " + std::to_string(size.width) + " " + std::to_string(format));
+                RenderOptions options = options_for(s);
+                options.width = size.width;
+                options.height = size.height;
+                options.write_ids = true;
+                options.color_format = format;
+                auto draw = [&](bool mapped, bool& was_mapped) {
+                    options.mapped_target = mapped;
+                    Renderer r = create_renderer(test::gpu(), scene, options);
+                    was_mapped = r.target.mapped();
+                    EXPECT_EQ(r.color_readback.buffer == VK_NULL_HANDLE, was_mapped);
+                    if (was_mapped) padded = padded || r.target.color.row_pitch != size.width * (format == kColorFormat ? 16u : 4u);
+                    render_frames(r, 2);  // the second frame drawn over the first, as a sweep draws
+                    Readback out = read_back(r);
+                    destroy_renderer(r);
+                    return out;
+                };
+                bool mapped = false, copied = true;
+                const Readback a = draw(true, mapped);
+                const Readback b = draw(false, copied);
+                EXPECT_TRUE(mapped) << "lavapipe renders into linear images";
+                EXPECT_FALSE(copied);
+                EXPECT_EQ(a.color.pixels, b.color.pixels);
+                EXPECT_EQ(a.ids, b.ids);
+                EXPECT_GT(std::count_if(a.ids.begin(), a.ids.end(), [](glm::uvec2 id) { return id.x != 0; }), 100);
+            }
+    EXPECT_TRUE(padded) << "no case read rows with padding between them";
+}
+
 TEST_F(GpuTest, EmptySceneIsBackgroundOnly) {
     PreparedScene scene = prepare_scene(scene_from(R"({"background": [0.2, 0.3, 0.4], "objects": [], "lights": []})"));
     Readback img = render(scene, Shading::Phong);

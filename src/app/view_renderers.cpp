@@ -17,6 +17,7 @@ RenderOptions options_for(const ViewState& st, Shading shading, VkExtent2D exten
     o.shading = shading;
     o.terms = st.terms;  // the heat map's reference too: like is compared with like
     o.bake_scene = false;  // the camera, lights and materials may change every frame
+    o.mapped_target = false;  // blitted to the window, as TRANSFER_SRC_OPTIMAL
     return o;
 }
 

@@ -129,6 +129,7 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     options.color_format = color_format;
     options.cull_on_cpu = scene.cull_on_cpu;
     options.bake_scene = scene.bake_scene;
+    options.mapped_target = false;  // nothing is read back: the frame as the viewer draws it
     const auto t0 = std::chrono::steady_clock::now();
     Renderer renderer = create_renderer(ctx, std::move(prepared), options);
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -96,8 +96,11 @@ Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, i
     row.reference = reference.kind;
     for (const PreparedObject& o : prepared.objects) row.triangles += o.mesh.triangle_count();
 
-    // Speed: without the ID attachment, which would add to the variant's own cost.
-    Renderer r = create_renderer(ctx, prepared, options_for(variant, s, false, SHADELAB_TERM_ALL));
+    // Speed: without the ID attachment, which would add to the variant's own cost, and into the target
+    // a frame for the screen has (read back from nothing).
+    RenderOptions timed = options_for(variant, s, false, SHADELAB_TERM_ALL);
+    timed.mapped_target = false;
+    Renderer r = create_renderer(ctx, prepared, timed);
     // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
     // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
     for (const GpuMesh& m : r.gpu.meshes) {

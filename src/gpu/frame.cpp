@@ -4,15 +4,21 @@
 
 namespace shadelab {
 
-RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format) {
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format, bool mapped) {
     RenderTarget t;
     t.extent = extent;
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    // Only on a CPU device (lavapipe), whose images are all linear in host memory anyway, so that the
+    // frame costs the same. A GPU would render into a linear image more slowly, and into host memory
+    // across its bus: there the frame is copied out instead, once, when it is read.
+    mapped = mapped && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && can_map_image(ctx, extent, color_format, usage) &&
+             (!with_ids || can_map_image(ctx, extent, kIdFormat, usage));
+    const auto color_image = [&](VkFormat format) {
+        return mapped ? create_mapped_image(ctx, extent, format, usage) : create_image(ctx, extent, format, usage, VK_IMAGE_ASPECT_COLOR_BIT);
+    };
     try {
-        t.color = create_image(ctx, extent, color_format,
-                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-        if (with_ids)
-            t.ids = create_image(ctx, extent, kIdFormat,
-                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        t.color = color_image(color_format);
+        if (with_ids) t.ids = color_image(kIdFormat);
         t.depth = create_image(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
     } catch (...) {
         destroy_target(ctx, t);
@@ -156,13 +162,14 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     vkCmdEndRendering(cmd);
     if (queries) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries->timestamps, 1);
 
-    transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    const VkImageLayout final_layout = target.mapped() ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    const VkPipelineStageFlags2 next_stage = target.mapped() ? VK_PIPELINE_STAGE_2_HOST_BIT : VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    const VkAccessFlags2 next_access = target.mapped() ? VK_ACCESS_2_HOST_READ_BIT : VK_ACCESS_2_TRANSFER_READ_BIT;
+    transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, next_stage, next_access);
     if (with_ids)
-        transition_image(cmd, target.ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        transition_image(cmd, target.ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, next_stage, next_access);
 }
 
 void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids) {

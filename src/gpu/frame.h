@@ -10,14 +10,20 @@
 namespace shadelab {
 
 // Colour (kColorFormat, float, or kColorFormat8), depth, and optionally the primitive-ID attachment (kIdFormat).
+// A mapped target's colour and ID images are linear and mapped (Image::mapped), so that the host reads a
+// frame where it was drawn; else they are copied out (record_readback).
 struct RenderTarget {
     VkExtent2D extent{};
     Image color;
     Image ids;  // image == VK_NULL_HANDLE without IDs
     Image depth;
+    bool mapped() const { return color.mapped != nullptr; }
 };
 
-RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format = kColorFormat);
+// `mapped` asks for a mapped target, which it is on a CPU device that can render into linear images of
+// its formats (can_map_image), and otherwise not.
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format = kColorFormat,
+                           bool mapped = false);
 void destroy_target(const Context& ctx, RenderTarget& target);
 
 // Two timestamps and one pipeline-statistics query (vertex and fragment shader invocations) per frame.
@@ -38,7 +44,8 @@ struct FrameResults {
 FrameResults read_queries(const Context& ctx, const FrameQueries& queries);
 
 // Clears the target to `background`, draws every mesh of `scene` with `pipeline`, and leaves the colour
-// (and ID) image in TRANSFER_SRC_OPTIMAL, ready to be copied to a buffer or blitted to a swapchain.
+// (and ID) image in TRANSFER_SRC_OPTIMAL, ready to be copied to a buffer or blitted to a swapchain; or,
+// in a mapped target, in GENERAL, made visible to the host once the frame's fence has signalled.
 // With `queries`, the frame also writes its two timestamps and its statistics there; null leaves them
 // out, which on lavapipe is two scenes fewer (record_frame's comment).
 void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScene& scene, const PipelineLayout& layout,

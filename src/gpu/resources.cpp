@@ -57,7 +57,10 @@ void destroy_buffer(const Context& ctx, Buffer& b) {
     b = Buffer{};
 }
 
-Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+namespace {
+
+Image make_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                 bool mapped) {
     Image img;
     img.format = format;
     img.extent = extent;
@@ -68,15 +71,34 @@ Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkIma
     info.mipLevels = 1;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.tiling = mapped ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &img.image));
     try {
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(ctx.device, img.image, &req);
-        img.memory = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        if (mapped) {
+            // Read back by the host: cached memory where there is such (lavapipe's all is), else any host-visible.
+            const VkMemoryPropertyFlags visible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            try {
+                img.memory = allocate(ctx, req, visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+            } catch (const EnvironmentError&) {
+                img.memory = allocate(ctx, req, visible);
+            }
+        } else {
+            img.memory = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        }
         VK_CHECK(vkBindImageMemory(ctx.device, img.image, img.memory, 0));
+        if (mapped) {
+            VkImageSubresource whole{aspect, 0, 0};
+            VkSubresourceLayout layout;
+            vkGetImageSubresourceLayout(ctx.device, img.image, &whole, &layout);
+            void* base = nullptr;
+            VK_CHECK(vkMapMemory(ctx.device, img.memory, 0, VK_WHOLE_SIZE, 0, &base));
+            img.mapped = static_cast<const char*>(base) + layout.offset;
+            img.row_pitch = layout.rowPitch;
+        }
         VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         view.image = img.image;
         view.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -88,6 +110,24 @@ Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkIma
         throw;
     }
     return img;
+}
+
+} // namespace
+
+Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+    return make_image(ctx, extent, format, usage, aspect, false);
+}
+
+bool can_map_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage) {
+    VkImageFormatProperties props;
+    if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical, format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_LINEAR, usage, 0, &props) !=
+        VK_SUCCESS)
+        return false;
+    return extent.width <= props.maxExtent.width && extent.height <= props.maxExtent.height;
+}
+
+Image create_mapped_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage) {
+    return make_image(ctx, extent, format, usage, VK_IMAGE_ASPECT_COLOR_BIT, true);
 }
 
 void destroy_image(const Context& ctx, Image& img) {

@@ -23,16 +23,26 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
 Buffer create_buffer_with(const Context& ctx, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage);
 void destroy_buffer(const Context& ctx, Buffer& buffer);
 
-// A 2D image in device-local memory with one view of its whole extent.
+// A 2D image with one view of its whole extent: optimally tiled in device-local memory, or (create_mapped_image)
+// linear in host-visible memory, mapped for its whole life, so that the host reads what the device wrote
+// where it wrote it.
 struct Image {
     VkImage image = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
+    const void* mapped = nullptr;  // a mapped image's first texel, else null
+    VkDeviceSize row_pitch = 0;    // a mapped image's bytes from one row to the next
 };
 
 Image create_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage, VkImageAspectFlags aspect);
+// Whether the device can render into a linear image of `format` and `extent` with `usage`: not every GPU
+// can (lavapipe can, at no cost, as its images are all linear).
+bool can_map_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage);
+// A linear colour image in host-visible, coherent memory (cached where the device has such), mapped.
+// Only where can_map_image says so. The host may read it in VK_IMAGE_LAYOUT_GENERAL.
+Image create_mapped_image(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage);
 void destroy_image(const Context& ctx, Image& image);
 
 // Records `record` into a fresh command buffer, submits it and waits for it to finish.

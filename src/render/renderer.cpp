@@ -39,8 +39,8 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
 }
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
-    // The colour target and its readback buffer are the target's largest allocations (16 bytes a pixel in
-    // float); upload_scene checks the meshes' against the same limit.
+    // The colour target (and its readback buffer, where the target is not mapped) are the target's largest
+    // allocations (16 bytes a pixel in float); upload_scene checks the meshes' against the same limit.
     const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
     check_target_size(ctx, options.width, options.height, std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0));
     if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
@@ -58,11 +58,13 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
         r.pipeline = build_renderer_pipeline(r, r.constants);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
-        r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format);
+        r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format, options.mapped_target);
         r.queries = create_queries(ctx);
-        const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
-        r.color_readback = create_buffer(ctx, pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        if (!r.target.mapped()) {
+            const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
+            r.color_readback = create_buffer(ctx, pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+            if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        }
 
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.command_pool;
@@ -163,23 +165,50 @@ FrameTimes render_frames(Renderer& r, int frames, bool with_queries) {
     return times;
 }
 
+namespace {
+
+// Rows of `row_bytes` from `pitch` apart in `from` to one after another in `to`.
+void copy_rows(void* to, const void* from, size_t row_bytes, VkDeviceSize pitch, uint32_t rows) {
+    if (pitch == row_bytes) {
+        std::memcpy(to, from, row_bytes * rows);
+        return;
+    }
+    for (uint32_t y = 0; y < rows; ++y)
+        std::memcpy(static_cast<char*>(to) + y * row_bytes, static_cast<const char*>(from) + y * pitch, row_bytes);
+}
+
+} // namespace
+
 Readback read_back(Renderer& r) {
     const Context& ctx = *r.ctx;
-    immediate_submit(ctx, [&](VkCommandBuffer cmd) {
-        record_readback(cmd, r.target, r.color_readback, r.options.write_ids ? &r.id_readback : nullptr);
-    });
+    // A mapped target holds the last frame as drawn, visible since its fence; else it is copied out.
+    const bool mapped = r.target.mapped();
+    if (!mapped)
+        immediate_submit(ctx, [&](VkCommandBuffer cmd) {
+            record_readback(cmd, r.target, r.color_readback, r.options.write_ids ? &r.id_readback : nullptr);
+        });
+    const uint32_t width = r.options.width, height = r.options.height;
+    const bool bytes8 = r.options.color_format == kColorFormat8;
+    const size_t color_row = size_t(width) * (bytes8 ? 4 : sizeof(glm::vec4));
+    const void* color = mapped ? r.target.color.mapped : r.color_readback.mapped;
+    const VkDeviceSize color_pitch = mapped ? r.target.color.row_pitch : color_row;
     Readback out;
-    out.color = ImageF(int(r.options.width), int(r.options.height));
-    if (r.options.color_format == kColorFormat8) {
-        const auto* bytes = static_cast<const uint8_t*>(r.color_readback.mapped);
-        for (size_t i = 0; i < out.color.pixels.size(); ++i)
-            out.color.pixels[i] = glm::vec4(bytes[4 * i], bytes[4 * i + 1], bytes[4 * i + 2], bytes[4 * i + 3]) / 255.0f;
+    out.color = ImageF(int(width), int(height));
+    if (bytes8) {
+        for (uint32_t y = 0; y < height; ++y) {
+            const auto* bytes = static_cast<const uint8_t*>(color) + y * color_pitch;
+            glm::vec4* row = out.color.pixels.data() + size_t(y) * width;
+            for (uint32_t x = 0; x < width; ++x)
+                row[x] = glm::vec4(bytes[4 * x], bytes[4 * x + 1], bytes[4 * x + 2], bytes[4 * x + 3]) / 255.0f;
+        }
     } else {
-        std::memcpy(out.color.pixels.data(), r.color_readback.mapped, out.color.pixels.size() * sizeof(glm::vec4));
+        copy_rows(out.color.pixels.data(), color, color_row, color_pitch, height);
     }
     if (r.options.write_ids) {
         out.ids.resize(out.color.pixels.size());
-        std::memcpy(out.ids.data(), r.id_readback.mapped, out.ids.size() * sizeof(glm::uvec2));
+        const size_t id_row = size_t(width) * sizeof(glm::uvec2);
+        copy_rows(out.ids.data(), mapped ? r.target.ids.mapped : r.id_readback.mapped, id_row, mapped ? r.target.ids.row_pitch : id_row,
+                  height);
         // gl_PrimitiveID counts the triangles drawn, which culling on the CPU made fewer.
         for (glm::uvec2& id : out.ids) {
             if (id.x == 0 || id.x > r.gpu.meshes.size()) continue;

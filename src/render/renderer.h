@@ -26,6 +26,11 @@ struct RenderOptions {
     // kColorFormat (float; NaN and values above 1 stay visible to the metrics) or kColorFormat8 (what a
     // displayed frame needs: `bench` measures it by default). read_back gives floats either way.
     VkFormat color_format = kColorFormat;
+    // The target mapped (RenderTarget), so that read_back reads the frame where it was drawn, without a
+    // copy, a second submission or a readback buffer (the README's levers); on a GPU, or a device that
+    // cannot, it copies as before. Off for what never reads the target back: `bench`, compare's timed
+    // frames, and the viewer, which blits it to the window. The picture is the same.
+    bool mapped_target = true;
     std::vector<uint32_t> vert_spirv;  // run-time compiled replacements for the variant's shaders
     std::vector<uint32_t> frag_spirv;  // (gpu/glsl_compiler.h); empty keeps the embedded ones
 };
