@@ -144,7 +144,7 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
               "allows at most 92 KiB");
 
     // A scene given by its file is named by its path; an analytic reference by its lighting model.
-    const std::string path = test::output_dir() + "/compare-limits.json";
+    const std::string path = test::output_dir() + "/compare-scenes/user-limits.json";  // beside builtin()'s
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);
     std::fputs(R"({"objects": [{"mesh": {"primitive": "sphere"}}]})", f);

@@ -39,7 +39,7 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
 }
 
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
-    // The colour target (and its readback buffer, where the target is not mapped) are the target's largest
+    // The colour target and, where it is not mapped, its readback buffer are the target's largest
     // allocations (16 bytes a pixel in float); upload_scene checks the meshes' against the same limit.
     const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
     check_target_size(ctx, options.width, options.height, std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0));
