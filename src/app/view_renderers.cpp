@@ -35,17 +35,6 @@ Buffer heat_buffer(const Context& ctx, VkExtent2D e) {
     return create_buffer(ctx, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
 }
 
-// The target follows the window, and so does the colour readback buffer (the heat map reads it).
-void resize_renderer(Renderer& r, VkExtent2D e) {
-    destroy_target(*r.ctx, r.target);
-    r.target = create_target(*r.ctx, e, false);
-    destroy_buffer(*r.ctx, r.color_readback);
-    r.color_readback = create_buffer(*r.ctx, VkDeviceSize(e.width) * e.height * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    r.options.width = e.width;
-    r.options.height = e.height;
-    update_uniforms(r);
-}
-
 void sync_uniforms(Renderer& r, const ViewState& st) {
     r.scene.scene.camera = st.scene.camera;
     r.scene.scene.lights = st.scene.lights;
@@ -94,7 +83,7 @@ void destroy_view_renderers(const Context& ctx, ViewRenderers& r) {
 void resize_view_renderers(const Context& ctx, ViewRenderers& r, VkExtent2D extent) {
     vkDeviceWaitIdle(ctx.device);
     for (Renderer* x : {&r.left, &r.right, &r.reference})
-        if (x->ctx) resize_renderer(*x, extent);
+        if (x->ctx) resize_renderer(*x, extent.width, extent.height);  // the heat map reads their readbacks
     if (r.heat_pixels.buffer) {
         destroy_buffer(ctx, r.heat_pixels);
         r.heat_pixels = heat_buffer(ctx, extent);

@@ -24,6 +24,25 @@ SceneConstants scene_constants(const Renderer& r) {
     return b;
 }
 
+// Bytes a pixel in the colour target: 16 in float.
+VkDeviceSize color_texel(const RenderOptions& o) { return o.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4); }
+
+// The target at the options' size and, where it is not mapped, the buffers it is copied back into.
+void create_target_and_readback(Renderer& r) {
+    const RenderOptions& o = r.options;
+    r.target = create_target(*r.ctx, {o.width, o.height}, o.write_ids, o.color_format, o.mapped_target);
+    if (r.target.mapped()) return;
+    const VkDeviceSize pixels = VkDeviceSize(o.width) * o.height;
+    r.color_readback = create_buffer(*r.ctx, pixels * color_texel(o), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    if (o.write_ids) r.id_readback = create_buffer(*r.ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+}
+
+void destroy_target_and_readback(Renderer& r) {
+    destroy_buffer(*r.ctx, r.color_readback);
+    destroy_buffer(*r.ctx, r.id_readback);
+    destroy_target(*r.ctx, r.target);
+}
+
 } // namespace
 
 void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDeviceSize bytes_per_pixel) {
@@ -41,8 +60,8 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options) {
     // The colour target and, where it is not mapped, its readback buffer are the target's largest
     // allocations (16 bytes a pixel in float); upload_scene checks the meshes' against the same limit.
-    const VkDeviceSize texel = options.color_format == kColorFormat8 ? 4 : sizeof(glm::vec4);
-    check_target_size(ctx, options.width, options.height, std::max<VkDeviceSize>(texel, options.write_ids ? sizeof(glm::uvec2) : 0));
+    check_target_size(ctx, options.width, options.height,
+                      std::max<VkDeviceSize>(color_texel(options), options.write_ids ? sizeof(glm::uvec2) : 0));
     if (scene.scene.lights.size() > SHADELAB_MAX_LIGHTS)
         throw InputError("at most " + std::to_string(SHADELAB_MAX_LIGHTS) + " lights are supported");
 
@@ -58,13 +77,8 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
         r.pipeline = build_renderer_pipeline(r, r.constants);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
-        r.target = create_target(ctx, {options.width, options.height}, options.write_ids, options.color_format, options.mapped_target);
+        create_target_and_readback(r);
         r.queries = create_queries(ctx);
-        if (!r.target.mapped()) {
-            const VkDeviceSize pixels = VkDeviceSize(options.width) * options.height;
-            r.color_readback = create_buffer(ctx, pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-            if (options.write_ids) r.id_readback = create_buffer(ctx, pixels * sizeof(glm::uvec2), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        }
 
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.command_pool;
@@ -86,14 +100,20 @@ void destroy_renderer(Renderer& r) {
     vkDeviceWaitIdle(ctx.device);
     if (r.fence) vkDestroyFence(ctx.device, r.fence, nullptr);
     if (r.cmds[0]) vkFreeCommandBuffers(ctx.device, ctx.command_pool, uint32_t(r.cmds.size()), r.cmds.data());
-    destroy_buffer(ctx, r.color_readback);
-    destroy_buffer(ctx, r.id_readback);
     destroy_queries(ctx, r.queries);
-    destroy_target(ctx, r.target);
+    destroy_target_and_readback(r);
     destroy_gpu_scene(ctx, r.gpu);
     if (r.pipeline) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
     destroy_pipeline_layout(ctx, r.layout);
     r = Renderer{};
+}
+
+void resize_renderer(Renderer& r, uint32_t width, uint32_t height) {
+    destroy_target_and_readback(r);
+    r.options.width = width;
+    r.options.height = height;
+    create_target_and_readback(r);
+    update_uniforms(r);
 }
 
 void update_uniforms(Renderer& r) {
@@ -167,48 +187,54 @@ FrameTimes render_frames(Renderer& r, int frames, bool with_queries) {
 
 namespace {
 
-// Rows of `row_bytes` from `pitch` apart in `from` to one after another in `to`.
-void copy_rows(void* to, const void* from, size_t row_bytes, VkDeviceSize pitch, uint32_t rows) {
-    if (pitch == row_bytes) {
-        std::memcpy(to, from, row_bytes * rows);
+// Where an image's rows are read: in the image itself where it is mapped, else in the buffer it was
+// copied into, one after another.
+struct Rows {
+    const char* first;
+    VkDeviceSize pitch;
+    const char* row(uint32_t y) const { return first + y * pitch; }
+};
+Rows rows_of(const Image& image, const Buffer& copy, size_t row_bytes) {
+    if (image.mapped) return {static_cast<const char*>(image.mapped), image.row_pitch};
+    return {static_cast<const char*>(copy.mapped), row_bytes};
+}
+
+// `rows` rows of `row_bytes` from `from` to one after another in `to`.
+void copy_rows(void* to, const Rows& from, size_t row_bytes, uint32_t rows) {
+    if (from.pitch == row_bytes) {
+        std::memcpy(to, from.first, row_bytes * rows);
         return;
     }
-    for (uint32_t y = 0; y < rows; ++y)
-        std::memcpy(static_cast<char*>(to) + y * row_bytes, static_cast<const char*>(from) + y * pitch, row_bytes);
+    for (uint32_t y = 0; y < rows; ++y) std::memcpy(static_cast<char*>(to) + y * row_bytes, from.row(y), row_bytes);
 }
 
 } // namespace
 
 Readback read_back(Renderer& r) {
-    const Context& ctx = *r.ctx;
     // A mapped target holds the last frame as drawn, visible since its fence; else it is copied out.
-    const bool mapped = r.target.mapped();
-    if (!mapped)
-        immediate_submit(ctx, [&](VkCommandBuffer cmd) {
+    if (!r.target.mapped())
+        immediate_submit(*r.ctx, [&](VkCommandBuffer cmd) {
             record_readback(cmd, r.target, r.color_readback, r.options.write_ids ? &r.id_readback : nullptr);
         });
     const uint32_t width = r.options.width, height = r.options.height;
-    const bool bytes8 = r.options.color_format == kColorFormat8;
-    const size_t color_row = size_t(width) * (bytes8 ? 4 : sizeof(glm::vec4));
-    const void* color = mapped ? r.target.color.mapped : r.color_readback.mapped;
-    const VkDeviceSize color_pitch = mapped ? r.target.color.row_pitch : color_row;
+    const size_t color_row = size_t(width) * color_texel(r.options);
+    const Rows color = rows_of(r.target.color, r.color_readback, color_row);
     Readback out;
     out.color = ImageF(int(width), int(height));
-    if (bytes8) {
+    if (r.options.color_format == kColorFormat8) {
         for (uint32_t y = 0; y < height; ++y) {
-            const auto* bytes = static_cast<const uint8_t*>(color) + y * color_pitch;
+            const auto* bytes = reinterpret_cast<const uint8_t*>(color.row(y));
             glm::vec4* row = out.color.pixels.data() + size_t(y) * width;
             for (uint32_t x = 0; x < width; ++x)
                 row[x] = glm::vec4(bytes[4 * x], bytes[4 * x + 1], bytes[4 * x + 2], bytes[4 * x + 3]) / 255.0f;
         }
     } else {
-        copy_rows(out.color.pixels.data(), color, color_row, color_pitch, height);
+        copy_rows(out.color.pixels.data(), color, color_row, height);
     }
     if (r.options.write_ids) {
         out.ids.resize(out.color.pixels.size());
         const size_t id_row = size_t(width) * sizeof(glm::uvec2);
-        copy_rows(out.ids.data(), mapped ? r.target.ids.mapped : r.id_readback.mapped, id_row, mapped ? r.target.ids.row_pitch : id_row,
-                  height);
+        copy_rows(out.ids.data(), rows_of(r.target.ids, r.id_readback, id_row), id_row, height);
         // gl_PrimitiveID counts the triangles drawn, which culling on the CPU made fewer.
         for (glm::uvec2& id : out.ids) {
             if (id.x == 0 || id.x > r.gpu.meshes.size()) continue;

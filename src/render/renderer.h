@@ -72,6 +72,10 @@ void check_target_size(const Context& ctx, uint32_t width, uint32_t height, VkDe
 Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions& options);
 void destroy_renderer(Renderer& renderer);
 
+// A new target (and readback buffers) of width x height, for a window that changed size, and the
+// uniforms for its aspect (update_uniforms). Only while no frame is in flight.
+void resize_renderer(Renderer& renderer, uint32_t width, uint32_t height);
+
 // Writes renderer.scene's camera, lights and materials to the GPU again, after they changed
 // (aspect from the options' size), and builds a new pipeline if they were baked into the old one or a
 // shininess changed how specular_power raises it (SceneConstants::shininess_bits).
