@@ -8,6 +8,7 @@
 #include "gpu_test_env.h"
 #include "render/auto_tessellation.h"
 #include "util/error.h"
+#include "util/files.h"
 
 namespace shadelab {
 namespace {
@@ -145,10 +146,7 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
 
     // A scene given by its file is named by its path; an analytic reference by its lighting model.
     const std::string path = test::output_dir() + "/compare-scenes/user-limits.json";  // beside builtin()'s
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs(R"({"objects": [{"mesh": {"primitive": "sphere"}}]})", f);
-    std::fclose(f);
+    write_file(path, R"({"objects": [{"mesh": {"primitive": "sphere"}}]})");
     const SweepScene user = load_sweep_scene(path);
     small.max_allocation = 1024;
     EXPECT_EQ(error_of([&] { make_reference(small, user, variant(Shading::BlinnPhong), small_target); }),
