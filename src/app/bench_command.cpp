@@ -18,6 +18,7 @@
 #include "render/renderer.h"  // median
 #include "util/error.h"
 #include "util/files.h"
+#include "util/scope.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -114,13 +115,14 @@ int run_bench_command(const BenchArgs& a) {
     // figures of such a run are not the ones to quote.
     const char* v = std::getenv("SHADELAB_VALIDATION");
     const bool validation = v && std::string(v) != "0" && std::string(v) != "";
-    Context ctx = create_context({a.device, validation, {}, {}});
     const VkFormat color_format = a.target == "float" ? kColorFormat : kColorFormat8;
     std::vector<BenchResult> results;
     std::vector<Paired> paired;
     nlohmann::json info;
     PipelineCacheProbe cache;
-    try {
+    {
+        Context ctx = create_context({a.device, validation, {}, {}});
+        const AtScopeEnd close{[&] { destroy_context(ctx); }};
         info = machine(ctx);
         cache = probe_pipeline_cache(ctx);
         std::optional<Glmark2Display> display;  // started at the first bunny, for every glmark2 run
@@ -145,11 +147,7 @@ int run_bench_command(const BenchArgs& a) {
                 }
             }
         }
-    } catch (...) {
-        destroy_context(ctx);
-        throw;
     }
-    destroy_context(ctx);
 
     nlohmann::json j;
     j["machine"] = info;

@@ -15,6 +15,7 @@
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/scope.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -250,10 +251,13 @@ int run_compare(const CompareArgs& a) {
     }
 
     const char* validation = std::getenv("SHADELAB_VALIDATION");
-    Context ctx = create_context({a.device, validation && std::string(validation) != "0" && *validation, {}, {}});
     std::vector<Row> rows;
     nlohmann::json row_docs = nlohmann::json::array(), stability_doc = nlohmann::json::array(), references = nlohmann::json::object();
-    try {
+    std::string device;
+    {
+        Context ctx = create_context({a.device, validation && std::string(validation) != "0" && *validation, {}, {}});
+        const AtScopeEnd close{[&] { destroy_context(ctx); }};
+        device = ctx.properties.deviceName;
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
         const size_t total = mine.size() + (stability ? 1 : 0);
         size_t done = 0;
@@ -301,12 +305,7 @@ int run_compare(const CompareArgs& a) {
             ++done;
         }
         progress(a.quiet, done, total, "done");
-    } catch (...) {
-        destroy_context(ctx);
-        throw;
     }
-    const std::string device = ctx.properties.deviceName;
-    destroy_context(ctx);
 
     const auto recs = recommend(rows, a.target_error);
     nlohmann::json doc = {{"device", device},

@@ -13,6 +13,7 @@
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/scope.h"
 
 namespace shadelab {
 
@@ -89,59 +90,51 @@ int run_render(const RenderArgs& a) {
     }
     const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
     phase("scene_ms");
-    Context ctx = starting.get();
-    phase("context_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
     // The PNG is encoded on a thread of its own while Vulkan shuts down: neither needs the other.
     std::future<void> png;
     double png_ms = 0;
-    try {
+    {
+        Context ctx = starting.get();
+        const AtScopeEnd close{[&] { destroy_context(ctx); }};
+        phase("context_ms");
         Renderer renderer = create_renderer(ctx, std::move(scene), options);
+        const AtScopeEnd destroy{[&] { destroy_renderer(renderer); }};
         phase("renderer_ms");
-        try {
-            FrameTimes times = render_frames(renderer, a.frames);
-            phase("frames_ms");
-            Readback image = read_back(renderer);
-            nan_pixels = count_nonfinite(image.color);
-            phase("readback_ms");
-            png = std::async(std::launch::async, [&a, &png_ms, encoding, color = std::move(image.color)] {
-                const auto t0 = Clock::now();
-                write_png(a.output, color, encoding);
-                png_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            });
-            // With more than one frame the first carries the shader JIT: report it apart.
-            const double first_ms = times.wall_ms.front();
-            if (times.wall_ms.size() > 1) {
-                times.wall_ms.erase(times.wall_ms.begin());
-                times.gpu_ms.erase(times.gpu_ms.begin());
-            }
-            stats = {{"device", ctx.properties.deviceName},
-                     {"width", options.width},
-                     {"height", options.height},
-                     {"shading", to_string(options.shading)},
-                     {"lights", renderer.scene.scene.lights.size()},
-                     {"triangles", triangles},
-                     {"frames", a.frames},
-                     {"timed_frames", times.wall_ms.size()},
-                     {"first_frame_ms", first_ms},
-                     {"wall_ms_median", median(times.wall_ms)},
-                     {"gpu_ms_median", median(times.gpu_ms)},
-                     {"vertex_invocations", times.vertex_invocations},
-                     {"fragment_invocations", times.fragment_invocations},
-                     {"nan_pixels", nan_pixels},
-                     {"encoding", a.encoding},
-                     {"output", a.output}};
-        } catch (...) {
-            destroy_renderer(renderer);
-            throw;
+        FrameTimes times = render_frames(renderer, a.frames);
+        phase("frames_ms");
+        Readback image = read_back(renderer);
+        nan_pixels = count_nonfinite(image.color);
+        phase("readback_ms");
+        png = std::async(std::launch::async, [&a, &png_ms, encoding, color = std::move(image.color)] {
+            const auto t0 = Clock::now();
+            write_png(a.output, color, encoding);
+            png_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        });
+        // With more than one frame the first carries the shader JIT: report it apart.
+        const double first_ms = times.wall_ms.front();
+        if (times.wall_ms.size() > 1) {
+            times.wall_ms.erase(times.wall_ms.begin());
+            times.gpu_ms.erase(times.gpu_ms.begin());
         }
-        destroy_renderer(renderer);
-    } catch (...) {
-        destroy_context(ctx);
-        throw;
+        stats = {{"device", ctx.properties.deviceName},
+                 {"width", options.width},
+                 {"height", options.height},
+                 {"shading", to_string(options.shading)},
+                 {"lights", renderer.scene.scene.lights.size()},
+                 {"triangles", triangles},
+                 {"frames", a.frames},
+                 {"timed_frames", times.wall_ms.size()},
+                 {"first_frame_ms", first_ms},
+                 {"wall_ms_median", median(times.wall_ms)},
+                 {"gpu_ms_median", median(times.gpu_ms)},
+                 {"vertex_invocations", times.vertex_invocations},
+                 {"fragment_invocations", times.fragment_invocations},
+                 {"nan_pixels", nan_pixels},
+                 {"encoding", a.encoding},
+                 {"output", a.output}};
     }
-    destroy_context(ctx);
     phase("teardown_ms");
     png.get();  // rethrows a failure to write
     phase("png_wait_ms");

@@ -12,6 +12,7 @@
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
+#include "util/scope.h"
 #include "util/split.h"
 
 namespace shadelab {
@@ -133,31 +134,26 @@ BenchResult run_bench(Context& ctx, const BenchScene& scene, PreparedScene prepa
     const auto t0 = std::chrono::steady_clock::now();
     Renderer renderer = create_renderer(ctx, std::move(prepared), options);
     r.setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    try {
-        if (warmup > 0) r.first_frame_ms = render_frames(renderer, warmup).wall_ms.front();
-        // The process's CPU time is read outside the threads' samples, so that its stretch holds
-        // theirs: thread by thread the frames can add up to less than the process total, never more.
-        const double cpu0 = process_cpu_ms();
-        const std::vector<ThreadSample> threads0 = sample_threads();
-        const auto t1 = std::chrono::steady_clock::now();
-        const FrameTimes t = render_frames(renderer, frames, false);
-        const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-        const std::vector<ThreadSample> threads1 = sample_threads();
-        const double cpu_ms = process_cpu_ms() - cpu0;
-        r.threads = thread_use(threads0, threads1, frames);
-        r.cpu_ms = cpu_ms / frames;
-        r.cpu_cores = elapsed_ms > 0 ? cpu_ms / elapsed_ms : 0;
-        r.wall_ms = spread(t.wall_ms);
-        const FrameTimes q = render_frames(renderer, frames, true);
-        r.gpu_ms = spread(q.gpu_ms);
-        r.wall_with_queries_ms = spread(q.wall_ms);
-        r.vertex_invocations = q.vertex_invocations;
-        r.fragment_invocations = q.fragment_invocations;
-    } catch (...) {
-        destroy_renderer(renderer);
-        throw;
-    }
-    destroy_renderer(renderer);
+    const AtScopeEnd destroy{[&] { destroy_renderer(renderer); }};
+    if (warmup > 0) r.first_frame_ms = render_frames(renderer, warmup).wall_ms.front();
+    // The process's CPU time is read outside the threads' samples, so that its stretch holds
+    // theirs: thread by thread the frames can add up to less than the process total, never more.
+    const double cpu0 = process_cpu_ms();
+    const std::vector<ThreadSample> threads0 = sample_threads();
+    const auto t1 = std::chrono::steady_clock::now();
+    const FrameTimes t = render_frames(renderer, frames, false);
+    const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    const std::vector<ThreadSample> threads1 = sample_threads();
+    const double cpu_ms = process_cpu_ms() - cpu0;
+    r.threads = thread_use(threads0, threads1, frames);
+    r.cpu_ms = cpu_ms / frames;
+    r.cpu_cores = elapsed_ms > 0 ? cpu_ms / elapsed_ms : 0;
+    r.wall_ms = spread(t.wall_ms);
+    const FrameTimes q = render_frames(renderer, frames, true);
+    r.gpu_ms = spread(q.gpu_ms);
+    r.wall_with_queries_ms = spread(q.wall_ms);
+    r.vertex_invocations = q.vertex_invocations;
+    r.fragment_invocations = q.fragment_invocations;
     return r;
 }
 

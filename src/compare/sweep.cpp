@@ -4,6 +4,7 @@
 
 #include "compare/reference.h"
 #include "util/error.h"
+#include "util/scope.h"
 
 namespace shadelab {
 namespace {
@@ -22,27 +23,21 @@ RenderOptions options_for(const Variant& v, const SweepSettings& s, bool ids, ui
 // The colour with coverage (from the ID attachment) and the specular-only picture of the same view.
 Shot shoot(Context& ctx, const PreparedScene& scene, const RenderOptions& colour, const RenderOptions& specular) {
     Shot shot;
-    Renderer r = create_renderer(ctx, scene, colour);
-    try {
+    {
+        Renderer r = create_renderer(ctx, scene, colour);
+        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
         render_frames(r, 1);
         Readback back = read_back(r);
         shot.color = std::move(back.color);
         shot.coverage.resize(back.ids.size());
         for (size_t i = 0; i < back.ids.size(); ++i) shot.coverage[i] = back.ids[i].x != 0;
-    } catch (...) {
-        destroy_renderer(r);
-        throw;
     }
-    destroy_renderer(r);
-    Renderer s = create_renderer(ctx, scene, specular);
-    try {
-        render_frames(s, 1);
-        shot.specular = read_back(s).color;
-    } catch (...) {
-        destroy_renderer(s);
-        throw;
+    {
+        Renderer r = create_renderer(ctx, scene, specular);
+        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
+        render_frames(r, 1);
+        shot.specular = read_back(r).color;
     }
-    destroy_renderer(s);
     shot.highlight = find_highlight(shot.specular, shot.coverage);
     return shot;
 }
@@ -100,21 +95,18 @@ Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, i
     // a frame for the screen has (read back from nothing).
     RenderOptions timed = options_for(variant, s, false, SHADELAB_TERM_ALL);
     timed.mapped_target = false;
-    Renderer r = create_renderer(ctx, prepared, timed);
-    // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
-    // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
-    for (const GpuMesh& m : r.gpu.meshes) {
-        row.vertex_bytes += m.vertex_bytes;
-        row.index_bytes += m.all_indices.size() * sizeof(uint32_t);
-    }
     FrameTimes times;
-    try {
+    {
+        Renderer r = create_renderer(ctx, prepared, timed);
+        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
+        // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
+        // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
+        for (const GpuMesh& m : r.gpu.meshes) {
+            row.vertex_bytes += m.vertex_bytes;
+            row.index_bytes += m.all_indices.size() * sizeof(uint32_t);
+        }
         times = render_frames(r, s.frames + 1);
-    } catch (...) {
-        destroy_renderer(r);
-        throw;
     }
-    destroy_renderer(r);
     times.wall_ms.erase(times.wall_ms.begin());  // the first frame carries the shader JIT
     times.gpu_ms.erase(times.gpu_ms.begin());
     row.wall_ms = median(times.wall_ms);
@@ -154,15 +146,9 @@ std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene
     Coverage coverage;
     {
         Renderer r = create_renderer(ctx, scene, ids);
-        Readback back;
-        try {
-            render_frames(r, 1);
-            back = read_back(r);
-        } catch (...) {
-            destroy_renderer(r);
-            throw;
-        }
-        destroy_renderer(r);
+        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
+        render_frames(r, 1);
+        const Readback back = read_back(r);
         coverage.resize(back.ids.size());
         for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
     }
@@ -170,18 +156,13 @@ std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene
     RenderOptions moving = specular;
     moving.bake_scene = false;  // the light moves every step: read it from the buffer, not a new pipeline
     Renderer r = create_renderer(ctx, scene, moving);
-    try {
-        for (const glm::dvec3& p : positions) {
-            r.scene.scene.lights[0].position = p;
-            update_uniforms(r);
-            render_frames(r, 1);
-            out.push_back(find_highlight(read_back(r).color, coverage));
-        }
-    } catch (...) {
-        destroy_renderer(r);
-        throw;
+    const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
+    for (const glm::dvec3& p : positions) {
+        r.scene.scene.lights[0].position = p;
+        update_uniforms(r);
+        render_frames(r, 1);
+        out.push_back(find_highlight(read_back(r).color, coverage));
     }
-    destroy_renderer(r);
     return out;
 }
 
