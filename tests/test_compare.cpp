@@ -164,6 +164,24 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
               "built-in scene obj-icosahedron, the phong reference at tessellation 32: objects[0] (icosahedron.obj): its mesh "
               "of 320 triangles needs 8 KiB of vertices and 8 KiB of indices (each triangle's twice, for the cull), each in "
               "one allocation, and this device allows at most 7 KiB");
+
+    // The light arc names the series that failed: a variant at the arc's level, or the reference
+    // beside it (analytic here, or the finer mesh's level), not the arc's level for both.
+    const std::vector<Variant> phong = {variant(Shading::Phong)};
+    small.max_allocation = 95'231;
+    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, 64, 2, 120.0, small_target); }),
+              "built-in scene highlight, the light arc, phong at tessellation 64: objects[0]: its mesh of 3968 triangles "
+              "needs 48 KiB of vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one "
+              "allocation, and this device allows at most 92 KiB");
+    small.max_allocation = 1024;
+    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, 64, 2, 120.0, small_target); }),
+              "built-in scene highlight, the light arc's analytic phong reference: --size 64x48: its colour target needs "
+              "48 KiB in one allocation, and this device allows at most 1 KiB");
+    small.max_allocation = 7'679;
+    EXPECT_EQ(error_of([&] { light_sweep(small, builtin("obj-icosahedron"), phong, 1, 2, 120.0, tiny); }),
+              "built-in scene obj-icosahedron, the light arc's phong reference at tessellation 32: objects[0] "
+              "(icosahedron.obj): its mesh of 320 triangles needs 8 KiB of vertices and 8 KiB of indices (each "
+              "triangle's twice, for the cull), each in one allocation, and this device allows at most 7 KiB");
 }
 
 } // namespace

@@ -200,7 +200,9 @@ StabilitySeries summarise(const std::string& name, const std::vector<double>& an
     return s;
 }
 
-std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, const PreparedScene& prepared,
+// `prepared` is `scene` at `level`. An error names the series that failed: its reference's level, or
+// the variant's.
+std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, const PreparedScene& prepared, int level,
                                        const std::vector<Variant>& variants, int steps, double arc_deg, const SweepSettings& s) {
     const glm::dvec3 eye = prepared.scene.camera.eye, p0 = prepared.scene.lights[0].position;
     std::vector<double> angles;
@@ -217,20 +219,24 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
     for (const Variant& v : variants) {
         const Variant model = reference_model(v);
         if (!references.count(model.shading)) {
-            if (analytic(scene)) {
-                const PreparedScene boxes = reference_scene(prepared);
-                references[model.shading] = highlights_along(
-                    ctx, boxes, reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
-                    reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading), positions);
-            } else {
-                const PreparedScene fine = prepare_at_level(scene, s.finest_level * s.reference_factor);
-                references[model.shading] = highlights_along(ctx, fine, options_for(model, s, true, SHADELAB_TERM_ALL),
-                                                             options_for(model, s, false, SHADELAB_TERM_SPECULAR), positions);
-            }
+            const int fine_level = s.finest_level * s.reference_factor;
+            const std::string where = analytic(scene) ? ", the light arc's analytic " + model.name + " reference"
+                                                      : ", the light arc's " + model.name + " reference at tessellation " +
+                                                            std::to_string(fine_level);
+            references[model.shading] = labelled(scene.source + where, [&] {
+                if (analytic(scene))
+                    return highlights_along(
+                        ctx, reference_scene(prepared), reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
+                        reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading), positions);
+                return highlights_along(ctx, prepare_at_level(scene, fine_level), options_for(model, s, true, SHADELAB_TERM_ALL),
+                                        options_for(model, s, false, SHADELAB_TERM_SPECULAR), positions);
+            });
             out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
         }
-        const auto h = highlights_along(ctx, prepared, options_for(v, s, true, SHADELAB_TERM_ALL),
-                                        options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions);
+        const auto h = labelled(scene.source + ", the light arc, " + v.name + " at tessellation " + std::to_string(level), [&] {
+            return highlights_along(ctx, prepared, options_for(v, s, true, SHADELAB_TERM_ALL),
+                                    options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions);
+        });
         out.push_back(summarise(v.name, angles, h, references[model.shading]));
     }
     return out;
@@ -243,8 +249,7 @@ std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, 
     const PreparedScene prepared = prepare_at_level(scene, level);
     if (prepared.scene.lights.empty() || prepared.scene.lights[0].type != LightType::Point)
         throw InputError(scene.source + ": --sweep-light needs a point light first in the scene");
-    return labelled(scene.source + ", the light arc at tessellation " + std::to_string(level),
-                    [&] { return light_arc(ctx, scene, prepared, variants, steps, arc_deg, s); });
+    return light_arc(ctx, scene, prepared, level, variants, steps, arc_deg, s);
 }
 
 } // namespace shadelab
