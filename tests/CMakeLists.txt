@@ -30,6 +30,7 @@ add_executable(shadelab_unit_tests
   test_glsl.cpp
   test_flat_mesh.cpp
   test_back_faces.cpp
+  test_optimize.cpp
   test_bench.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
