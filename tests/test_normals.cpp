@@ -146,6 +146,68 @@ TEST(VertexNormals, ALargeFanInATiltedPlaneHasItsPlanesNormalBelowTheCrease) {
     }
 }
 
+TEST(VertexNormals, ACreasedConesApexAveragesTheFacesWithinTheCreaseOfEachFace) {
+    // k faces around the apex (0, 0, 1) of a cone on the unit circle. Face i holds the chord at distance
+    // r = cos(pi / k) from the axis, so its normal is (cos a_i, sin a_i, r) / sqrt(1 + r^2), a_i its
+    // chord's azimuth, and faces d apart meet at an angle whose cosine is (cos(2 pi d / k) + r^2) /
+    // (1 + r^2). A crease halfway between d = J and J + 1 lets each apex corner average exactly its face
+    // and J on either side, all of the same corner angle: a normal at a_i whose height is (2J + 1) r
+    // against a horizontal sum over |d| <= J of cos(2 pi d / k). Every corner's differs, so the apex
+    // gets k copies. Up to 64 corners a corner tests every face at its position; above, in buckets.
+    for (int k : {48, 3000}) {
+        for (int J : {0, k / 12, k / 4}) {
+            SCOPED_TRACE("k " + std::to_string(k) + " J " + std::to_string(J));
+            Mesh cone;
+            cone.positions.emplace_back(0, 0, 1);
+            for (int i = 0; i < k; ++i) cone.positions.emplace_back(std::cos(2 * kPi * i / k), std::sin(2 * kPi * i / k), 0);
+            for (int i = 0; i < k; ++i) cone.indices.insert(cone.indices.end(), {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % k)});
+            const double r = std::cos(kPi / k);
+            const double crease = glm::degrees(std::acos((std::cos(2 * kPi * (J + 0.5) / k) + r * r) / (1 + r * r)));
+            compute_vertex_normals(cone, NormalMode::Angle, crease);
+            // A rim vertex has two faces, d = 1 apart: a copy for each but at J = 0.
+            ASSERT_EQ(cone.positions.size(), size_t(J == 0 ? 3 * k : 2 * k));
+            double horizontal = 0;
+            for (int d = -J; d <= J; ++d) horizontal += std::cos(2 * kPi * d / k);
+            const glm::dvec2 side = glm::normalize(glm::dvec2(horizontal, (2 * J + 1) * r));
+            for (int i = 0; i < k; ++i) {
+                const double a = 2 * kPi * (i + 0.5) / k;
+                // The rim is floats: each face normal tilts by up to about 2 * 6e-8 / (2 sin(pi / k)),
+                // 3e-5 at k = 3000, and so does their average.
+                expect_near(cone.normals[cone.indices[3 * i]], {side.x * std::cos(a), side.x * std::sin(a), side.y}, 5e-5);
+            }
+        }
+    }
+}
+
+TEST(VertexNormals, AFoldedFanSplitsItsCentreInTwoOnly) {
+    // 100 triangles around the origin in the plane z = 0 (a from 0 to pi), and 100 folded down into y = 0
+    // (a from pi to 2 pi): at a crease of 45 the centre's corners count their own half, so each half's
+    // share one vertex, of its plane's normal. 203 corners: the bucketed path, which must not split
+    // corners that count the same faces.
+    const int k = 100;
+    Mesh fan;
+    fan.positions.emplace_back(0, 0, 0);
+    for (int i = 0; i <= 2 * k; ++i) {
+        const double a = kPi * i / k;
+        fan.positions.push_back(i <= k ? glm::vec3(std::cos(a), std::sin(a), 0) : glm::vec3(std::cos(a), 0, std::sin(a)));
+    }
+    for (int i = 0; i < 2 * k; ++i) fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + i), uint32_t(2 + i)});
+    // And three of no area there, whose centre corners have no direction of their own and so take every
+    // face: each half adds pi of corner angle, so (0, -1, 1) / sqrt(2).
+    for (int i = 0; i < 3; ++i) fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + 50 * i), uint32_t(1 + 50 * i)});
+    compute_vertex_normals(fan, NormalMode::Angle, 45);
+    for (int half = 0; half < 2; ++half) {
+        const uint32_t centre = fan.indices[3 * half * k];
+        for (int i = half * k; i < (half + 1) * k; ++i) EXPECT_EQ(fan.indices[3 * i], centre) << i;
+        expect_near(fan.normals[centre], half == 0 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, -1, 0), 1e-7);
+    }
+    const uint32_t degenerate = fan.indices[3 * 2 * k];
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(fan.indices[3 * (2 * k + i)], degenerate);
+    expect_near(fan.normals[degenerate], glm::dvec3(0, -1, 1) / std::sqrt(2.0), 1e-6);
+    EXPECT_NE(fan.indices[0], fan.indices[3 * k]);
+    EXPECT_NE(fan.indices[0], degenerate);
+}
+
 TEST(VertexNormals, CubeSmoothedAtCrease180PointsAlongTheDiagonals) {
     // With angle weights each of a corner's three faces adds 90 degrees, however its square is split.
     for (double crease : {180.0, 91.0}) {

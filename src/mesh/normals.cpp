@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -91,6 +92,97 @@ double corner_weight(NormalMode mode, const glm::dvec3& p, const glm::dvec3& nex
     return 0;
 }
 
+// A weighted sum of face normals, and the first face in it (by its place in the group), for the
+// fallback where the sum cancels.
+struct Sum {
+    glm::dvec3 vector{0};
+    double total = 0;
+    uint32_t first = UINT32_MAX;  // an index into Incidence::corners
+    void add(const glm::dvec3& v, double w, uint32_t i) {
+        vector += v;
+        total += w;
+        first = std::min(first, i);
+    }
+    glm::vec3 normal(const std::vector<Face>& faces, const Incidence& inc) const {
+        // A sum this small against its weights is cancellation (a two-sided sheet), not a direction.
+        const double length = glm::length(vector);
+        if (length > 1e-12 * total) return glm::vec3(vector / length);
+        if (first != UINT32_MAX) return glm::vec3(faces[inc.corners[first] / 3].normal);
+        return {0, 0, 1};
+    }
+};
+
+// Up to this many corners at a position, a corner tests every face there.
+constexpr uint32_t kFewCorners = 64;
+
+// A group's usable faces, bucketed by normal into cubes of side 2/m, m about sqrt(k): for k normals on
+// a curve (a cone's apex), about 3 sqrt(k) buckets of sqrt(k)/3 faces each.
+struct NormalCells {
+    struct Cell {
+        glm::dvec3 lo{2}, hi{-2};  // the bounds of its members' normals
+        Sum sum;                   // all its members
+        std::vector<uint32_t> members;  // indices into Incidence::corners, in group order
+    };
+    std::vector<Cell> cells;  // in the order of their first members
+};
+
+NormalCells bucket_normals(uint32_t group, const Incidence& inc, const std::vector<Face>& faces, const std::vector<double>& weight) {
+    const uint32_t k = inc.start[group + 1] - inc.start[group];
+    const double m = std::max(1.0, std::floor(std::sqrt(double(k))));
+    NormalCells out;
+    std::unordered_map<uint64_t, uint32_t> cell_of_key;
+    for (uint32_t i = inc.start[group]; i < inc.start[group + 1]; ++i) {
+        const uint32_t corner = inc.corners[i];
+        const Face& face = faces[corner / 3];
+        if (!face.usable) continue;
+        uint64_t key = 0;
+        for (int a = 0; a < 3; ++a) key = (key << 21) + uint64_t(std::clamp((face.normal[a] + 1) / 2 * m, 0.0, m - 1));
+        auto [it, added] = cell_of_key.emplace(key, uint32_t(out.cells.size()));
+        if (added) out.cells.emplace_back();
+        NormalCells::Cell& cell = out.cells[it->second];
+        cell.lo = glm::min(cell.lo, face.normal);
+        cell.hi = glm::max(cell.hi, face.normal);
+        cell.sum.add(weight[corner] * face.normal, weight[corner], i);
+        cell.members.push_back(i);
+    }
+    return out;
+}
+
+// What group_normal gives for a corner whose face has normal `own`, from the buckets: a bucket whose
+// bounds put every member's dot with `own` clearly above min_dot (or clearly below) is taken (or left)
+// whole, and the others member by member. A bucket all of whose members count adds its own sum either
+// way, so corners that count the same faces add the same numbers in the same order, and equal sets
+// still give bit-equal normals. The margin of 1e-9 is far above the bounds' rounding, so a member near
+// min_dot is always tested as group_normal tests it.
+glm::vec3 normal_within(const NormalCells& index, const glm::dvec3& own, double min_dot, const std::vector<Face>& faces,
+                        const std::vector<double>& weight, const Incidence& inc) {
+    Sum sum;
+    for (const NormalCells::Cell& cell : index.cells) {
+        double low = 0, high = 0;  // the least and greatest dot of `own` with a point in the bounds
+        for (int a = 0; a < 3; ++a) {
+            low += std::min(own[a] * cell.lo[a], own[a] * cell.hi[a]);
+            high += std::max(own[a] * cell.lo[a], own[a] * cell.hi[a]);
+        }
+        if (high < min_dot - 1e-9) continue;
+        bool all = low >= min_dot + 1e-9;
+        if (!all) {
+            all = std::all_of(cell.members.begin(), cell.members.end(),
+                              [&](uint32_t i) { return glm::dot(faces[inc.corners[i] / 3].normal, own) >= min_dot; });
+        }
+        if (all) {
+            sum.add(cell.sum.vector, cell.sum.total, cell.sum.first);
+            continue;
+        }
+        for (uint32_t i : cell.members) {
+            const Face& face = faces[inc.corners[i] / 3];
+            if (glm::dot(face.normal, own) < min_dot) continue;
+            const double w = weight[inc.corners[i]];
+            sum.add(w * face.normal, w, i);
+        }
+    }
+    return sum.normal(faces, inc);
+}
+
 } // namespace
 
 glm::vec3 face_normal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
@@ -131,24 +223,16 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
     // The normal at a position (a group of welded vertices) from the faces around it that count for a
     // corner of face `own`; every face where `own` is null.
     const auto group_normal = [&](uint32_t group, const Face* own) -> glm::vec3 {
-        glm::dvec3 sum(0);
-        double total = 0;
-        const Face* first = nullptr;
+        Sum sum;
         for (uint32_t i = inc.start[group]; i < inc.start[group + 1]; ++i) {
             const uint32_t other = inc.corners[i];
             const Face& face = faces[other / 3];
             if (!face.usable) continue;
             // A degenerate corner has no direction of its own to compare with, so it takes all faces.
             if (own && own->usable && glm::dot(face.normal, own->normal) < min_dot) continue;
-            if (!first) first = &face;
-            sum += weight[other] * face.normal;
-            total += weight[other];
+            sum.add(weight[other] * face.normal, weight[other], i);
         }
-        // A sum this small against its weights is cancellation (a two-sided sheet), not a direction.
-        const double length = glm::length(sum);
-        if (length > 1e-12 * total) return glm::vec3(sum / length);
-        if (first) return glm::vec3(first->normal);
-        return {0, 0, 1};
+        return sum.normal(faces, inc);
     };
     // Where every corner at a position counts every face there, the corners' normals are the same, and
     // the position's is summed once: else a position that k faces share costs k² (the middle of a large
@@ -176,9 +260,20 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
     std::vector<bool> whole(groups);
     for (uint32_t g = 0; g < groups; ++g)
         if ((whole[g] = every_face_counts(g))) shared[g] = group_normal(g, nullptr);
+    // A position that many faces share where the crease splits (a cone's apex): each corner would sum
+    // them all, k² for k faces (100,000 took 17 s). There the faces are bucketed by normal once, and a
+    // corner takes or leaves a whole bucket where it can tell from the bucket's bounds.
+    std::unordered_map<uint32_t, NormalCells> cells;
     const auto corner_normal = [&](size_t c) -> glm::vec3 {
         const uint32_t group = inc.group_of_vertex[mesh.indices[c]];
-        return whole[group] ? shared[group] : group_normal(group, &faces[c / 3]);
+        if (whole[group]) return shared[group];
+        const Face& own = faces[c / 3];
+        if (inc.start[group + 1] - inc.start[group] <= kFewCorners) return group_normal(group, &own);
+        auto it = cells.find(group);
+        if (it == cells.end()) it = cells.emplace(group, bucket_normals(group, inc, faces, weight)).first;
+        // A degenerate corner takes every face, as in group_normal: every bucket whole.
+        if (!own.usable) return normal_within(it->second, glm::dvec3(0), -std::numeric_limits<double>::infinity(), faces, weight, inc);
+        return normal_within(it->second, own.normal, min_dot, faces, weight, inc);
     };
 
     // Each corner's normal goes to its vertex. The first normal a vertex gets keeps its index; a corner
