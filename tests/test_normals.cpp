@@ -99,6 +99,18 @@ TEST(VertexNormals, SeamCopiesShareOneNormal) {
     }
 }
 
+TEST(VertexNormals, MinusZeroWeldsWithZero) {
+    // A roof of two faces, (-1, 0, 1) / sqrt(2) and (1, 0, 1) / sqrt(2), meeting along the y axis, each
+    // with its own copies of the ridge, one half written with -0: welded, the ridge's four vertices
+    // share the faces' mean, (0, 0, 1); apart, each would keep its own face's.
+    Mesh roof;
+    roof.positions = {{0, 0, 0}, {0, 1, 0}, {1, 0, 1}, {-0.0f, 0, 0}, {-1, 0, 1}, {-0.0f, 1, 0}};
+    roof.indices = {0, 2, 1, 3, 5, 4};
+    compute_vertex_normals(roof, NormalMode::Angle, 180);
+    ASSERT_EQ(roof.positions.size(), 6u);
+    for (int v : {0, 1, 3, 5}) expect_near(roof.normals[v], glm::dvec3(0, 0, 1), 1e-7);
+}
+
 TEST(VertexNormals, WeldedIcosphereAndTorus) {
     Mesh ico = make_icosphere(4);
     compute_vertex_normals(ico, NormalMode::Angle, 180);

@@ -55,6 +55,17 @@ PositionKey key_of(const glm::vec3& p) {
     return key;
 }
 
+// A vertex's copy for one normal: the normal's bits with -0 folded into +0, so that keys are equal
+// exactly where the normals compare equal (they are never NaN).
+struct CopyKey {
+    uint32_t vertex;
+    PositionKey normal;
+    bool operator==(const CopyKey&) const = default;
+};
+struct CopyHash {
+    size_t operator()(const CopyKey& k) const { return PositionHash{}(k.normal) ^ (size_t(k.vertex) * 2654435761u); }
+};
+
 // The corners (3 * face + k) around each welded position, in face order, as offsets into one array.
 struct Incidence {
     std::vector<uint32_t> group_of_vertex;
@@ -282,7 +293,8 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
     // so equal means bit-equal. Vertices in no triangle keep (0, 0, 1).
     std::vector<glm::vec3> normals(vertex_count, glm::vec3(0, 0, 1));
     std::vector<bool> assigned(vertex_count, false);
-    std::unordered_map<uint32_t, std::vector<uint32_t>> copies;  // original vertex -> its extra vertices
+    // (original vertex, normal) -> its copy; hashed, as a cone's apex may need a copy for every corner.
+    std::unordered_map<CopyKey, uint32_t, CopyHash> copies;
     for (size_t c = 0; c < corner_count; ++c) {
         const uint32_t v = mesh.indices[c];
         const glm::vec3 n = corner_normal(c);
@@ -292,17 +304,12 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
             continue;
         }
         if (normals[v] == n) continue;
-        std::vector<uint32_t>& extra = copies[v];
-        auto it = std::find_if(extra.begin(), extra.end(), [&](uint32_t e) { return normals[e] == n; });
-        if (it != extra.end()) {
-            mesh.indices[c] = *it;
-            continue;
+        const auto [it, added] = copies.emplace(CopyKey{v, key_of(n)}, static_cast<uint32_t>(mesh.positions.size()));
+        if (added) {
+            mesh.positions.push_back(mesh.positions[v]);
+            normals.push_back(n);
         }
-        const uint32_t copy = static_cast<uint32_t>(mesh.positions.size());
-        mesh.positions.push_back(mesh.positions[v]);
-        normals.push_back(n);
-        extra.push_back(copy);
-        mesh.indices[c] = copy;
+        mesh.indices[c] = it->second;
     }
     mesh.normals = std::move(normals);
 }
