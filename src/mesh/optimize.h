@@ -8,8 +8,8 @@ namespace shadelab {
 // Reorders triangles (vertex cache, then overdraw with meshoptimizer's 1.05 threshold) and vertices
 // (first use order). The same triangles and vertex values, so the picture does not change; primitive
 // IDs and vertex indices do. Needs normals to be filled in or empty.
-// Where a vertex is shared by very many triangles (the apex of a fan), the vertex cache pass is
-// meshoptimizer's FIFO one, linear in any valence; elsewhere its table-driven one.
+// Where a vertex is shared by very many triangles (the apex of a fan), the vertex cache pass is a
+// spatial sort and then meshoptimizer's FIFO one, linear in any valence; elsewhere its table-driven one.
 void optimize_mesh(Mesh& mesh);
 
 // Whether `indices` share their vertices so unevenly that the table-driven pass would cost far more
