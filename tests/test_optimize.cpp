@@ -83,17 +83,13 @@ TEST(OptimizeMesh, AFanKeepsItsTrianglesAndIsPutInOrderAroundItsApex) {
 TEST(OptimizeMesh, AClosedMeshKeepsItsTrianglesAndLoadsFewerVertices) {
     const Mesh sphere = make_sphere(64, 32);
     Mesh m = sphere;
-    // Reversed rows: the sphere as made is already in order, so start from a worse one.
-    std::vector<uint32_t> reversed;
-    for (size_t t = sphere.indices.size(); t >= 3; t -= 3)
-        reversed.insert(reversed.end(), sphere.indices.begin() + t - 3, sphere.indices.begin() + t);
-    m.indices = reversed;
-    const double before = misses_per_triangle(m.indices, 16);
     optimize_mesh(m);
     EXPECT_EQ(triangles_of(m), triangles_of(sphere));
-    // Each vertex of a closed mesh serves about 2 triangles, so 0.5 loads a triangle is the floor.
+    // As made, row by row, a cache of 16 cannot keep a row of 65 vertices for the next: each vertex is
+    // loaded twice, about 1 a triangle (a closed mesh has twice as many triangles as vertices, so 0.5
+    // is the floor).
+    EXPECT_GT(misses_per_triangle(sphere.indices, 16), 0.95);
     EXPECT_LT(misses_per_triangle(m.indices, 16), 0.8);
-    EXPECT_LT(misses_per_triangle(m.indices, 16), before);
 }
 
 } // namespace
