@@ -53,5 +53,23 @@ TEST(Image, RowZeroIsTheTop) {
     EXPECT_EQ(bytes[4], 255);  // pixel (1, 0) is the second pixel of the first row
 }
 
+TEST(Image, PaddedRowsReadOnlyTheirPixels) {
+    // 3 x 2 pixels in rows of 5 (as a mapped render target pads them), the padding NaN: it must not be
+    // counted or encoded, and each row's pixels land where the packed image's do.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<glm::vec4> memory(5 * 2, glm::vec4(nan));
+    const glm::vec4 pixels[2][3] = {{{0.2f, 0.5f, 0.8f, 1}, {1.7f, -1, 0, 1}, {0, nan, 0, 1}},
+                                    {{0.5f, 0.5f, 0.5f, 1}, {1, 1, 1, 0}, {0.25f, 0.75f, 0, 1}}};
+    ImageF packed(3, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) packed.at(x, y) = memory[size_t(5 * y + x)] = pixels[y][x];
+    const FloatRows padded{reinterpret_cast<const char*>(memory.data()), 5 * sizeof(glm::vec4), 3, 2};
+    EXPECT_EQ(count_nonfinite(padded), 1);
+    for (Encoding e : {Encoding::Linear, Encoding::Srgb}) EXPECT_EQ(encode_rgba8(padded, e), encode_rgba8(packed, e));
+    const std::vector<uint8_t> bytes = encode_rgba8(padded, Encoding::Linear);
+    ASSERT_EQ(bytes.size(), 3u * 2u * 4u);
+    EXPECT_EQ(std::vector<uint8_t>(bytes.begin() + 12, bytes.begin() + 16), (std::vector<uint8_t>{128, 128, 128, 255}));
+}
+
 } // namespace
 } // namespace shadelab

@@ -455,6 +455,16 @@ TEST_F(GpuTest, AMappedTargetReadsTheSamePictureAsACopy) {
                     if (was_mapped) padded = padded || r.target.color.row_pitch != size.width * (format == kColorFormat ? 16u : 4u);
                     render_frames(r, 2);  // the second frame drawn over the first, as a sweep draws
                     Readback out = read_back(r);
+                    // What `render` encodes its PNG from: the same pixels, in place or in the copy.
+                    if (format == kColorFormat) {
+                        const FloatRows rows = color_rows(r);
+                        EXPECT_EQ(rows.width, int(size.width));
+                        EXPECT_EQ(rows.height, int(size.height));
+                        for (int y = 0; y < rows.height; ++y)
+                            EXPECT_TRUE(std::equal(rows.row(y), rows.row(y) + rows.width, &out.color.at(0, y))) << "row " << y;
+                    } else {
+                        EXPECT_THROW(color_rows(r), std::logic_error);
+                    }
                     destroy_renderer(r);
                     return out;
                 };

@@ -92,7 +92,7 @@ int run_render(const RenderArgs& a) {
     phase("scene_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
-    // The PNG is encoded on a thread of its own while Vulkan shuts down: neither needs the other.
+    // The PNG is deflated and written on a thread of its own while Vulkan shuts down: neither needs the other.
     std::future<void> png;
     double png_ms = 0;
     {
@@ -104,12 +104,15 @@ int run_render(const RenderArgs& a) {
         phase("renderer_ms");
         FrameTimes times = render_frames(renderer, a.frames);
         phase("frames_ms");
-        Readback image = read_back(renderer);
-        nan_pixels = count_nonfinite(image.color);
+        // Counted and encoded where the frame lies (color_rows), before the renderer is destroyed; only
+        // the deflate runs beside the teardown.
+        const FloatRows frame = color_rows(renderer);
+        nan_pixels = count_nonfinite(frame);
+        std::vector<uint8_t> rgba8 = encode_rgba8(frame, encoding);
         phase("readback_ms");
-        png = std::async(std::launch::async, [&a, &png_ms, encoding, color = std::move(image.color)] {
+        png = std::async(std::launch::async, [&a, &png_ms, &options, rgba8 = std::move(rgba8)] {
             const auto t0 = Clock::now();
-            write_png(a.output, color, encoding);
+            write_png(a.output, rgba8, int(options.width), int(options.height));
             png_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         });
         // With more than one frame the first carries the shader JIT: report it apart.

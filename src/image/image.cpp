@@ -45,33 +45,39 @@ uint8_t encode_channel(float value, Encoding encoding) {
     return uint8_t(255.0 * v + 0.5);
 }
 
-std::vector<uint8_t> encode_rgba8(const ImageF& image, Encoding encoding) {
-    std::vector<uint8_t> out(image.pixels.size() * 4);
+FloatRows rows_of(const ImageF& image) {
+    return {reinterpret_cast<const char*>(image.pixels.data()), size_t(image.width) * sizeof(glm::vec4), image.width, image.height};
+}
+
+std::vector<uint8_t> encode_rgba8(const FloatRows& image, Encoding encoding) {
+    std::vector<uint8_t> out(size_t(image.width) * size_t(image.height) * 4);
     uint8_t* o = out.data();
-    for (const glm::vec4& p : image.pixels) {
-        *o++ = encode_channel(p.r, encoding);
-        *o++ = encode_channel(p.g, encoding);
-        *o++ = encode_channel(p.b, encoding);
-        *o++ = encode_channel(p.a, Encoding::Linear);  // alpha is coverage, never gamma-encoded
+    for (int y = 0; y < image.height; ++y) {
+        for (const glm::vec4* p = image.row(y); p != image.row(y) + image.width; ++p) {
+            *o++ = encode_channel(p->r, encoding);
+            *o++ = encode_channel(p->g, encoding);
+            *o++ = encode_channel(p->b, encoding);
+            *o++ = encode_channel(p->a, Encoding::Linear);  // alpha is coverage, never gamma-encoded
+        }
     }
     return out;
 }
 
-void write_png(const std::filesystem::path& path, const ImageF& image, Encoding encoding) {
-    std::vector<uint8_t> bytes = encode_rgba8(image, encoding);
+void write_png(const std::filesystem::path& path, const std::vector<uint8_t>& rgba8, int width, int height) {
     // No PNG row filter: on renders (flat background, smooth shading) it compresses better than stb's
     // per-row choice among all five and takes half the time. zlib's fastest level (above):
     // the default scene at 512x512 took 32.3 ms and 97,950 bytes with stb's defaults, 7 ms and 82,876 here.
     stbi_write_force_png_filter = 0;
     stbi_write_png_compression_level = 1;
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, bytes.data(), image.width * 4))
+    if (!stbi_write_png(path.c_str(), width, height, 4, rgba8.data(), width * 4))
         throw InputError(path.string() + ": cannot write PNG (is the folder there and writable?)");
 }
 
-int64_t count_nonfinite(const ImageF& image) {
+int64_t count_nonfinite(const FloatRows& image) {
     int64_t n = 0;
-    for (const glm::vec4& p : image.pixels)
-        if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b) || !std::isfinite(p.a)) ++n;
+    for (int y = 0; y < image.height; ++y)
+        for (const glm::vec4* p = image.row(y); p != image.row(y) + image.width; ++p)
+            if (!std::isfinite(p->r) || !std::isfinite(p->g) || !std::isfinite(p->b) || !std::isfinite(p->a)) ++n;
     return n;
 }
 

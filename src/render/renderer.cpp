@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "util/error.h"
@@ -208,14 +209,25 @@ void copy_rows(void* to, const Rows& from, size_t row_bytes, uint32_t rows) {
     for (uint32_t y = 0; y < rows; ++y) std::memcpy(static_cast<char*>(to) + y * row_bytes, from.row(y), row_bytes);
 }
 
-} // namespace
-
-Readback read_back(Renderer& r) {
-    // A mapped target holds the last frame as drawn, visible since its fence; else it is copied out.
+// A mapped target holds the last frame as drawn, visible since its fence; else it is copied out.
+void make_readable(Renderer& r) {
     if (!r.target.mapped())
         immediate_submit(*r.ctx, [&](VkCommandBuffer cmd) {
             record_readback(cmd, r.target, r.color_readback, r.options.write_ids ? &r.id_readback : nullptr);
         });
+}
+
+} // namespace
+
+FloatRows color_rows(Renderer& r) {
+    if (r.options.color_format != kColorFormat) throw std::logic_error("color_rows: the target is not float");
+    make_readable(r);
+    const Rows color = rows_of(r.target.color, r.color_readback, size_t(r.options.width) * sizeof(glm::vec4));
+    return {color.first, size_t(color.pitch), int(r.options.width), int(r.options.height)};
+}
+
+Readback read_back(Renderer& r) {
+    make_readable(r);
     const uint32_t width = r.options.width, height = r.options.height;
     const size_t color_row = size_t(width) * color_texel(r.options);
     const Rows color = rows_of(r.target.color, r.color_readback, color_row);

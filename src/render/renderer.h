@@ -92,6 +92,11 @@ void update_uniforms(Renderer& renderer);
 FrameTimes render_frames(Renderer& renderer, int frames, bool with_queries = true);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
+// The last frame's colour where the host can read it without a copy of its own: in the target itself
+// where it is mapped, else in the readback buffer it is copied into first. Valid until the next frame,
+// resize or destroy_renderer. Only for the float target (`render` writes its PNG from it, so that a
+// 512x512 frame costs 1 MiB of fresh memory, the PNG's bytes, not 4 more for a float copy).
+FloatRows color_rows(Renderer& renderer);
 
 double median(std::vector<double> values);
 
