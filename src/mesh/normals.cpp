@@ -175,21 +175,22 @@ glm::vec3 normal_within(const NormalCells& index, const glm::dvec3& own, double 
             high += std::max(own[a] * cell.lo[a], own[a] * cell.hi[a]);
         }
         if (high < min_dot - 1e-9) continue;
-        bool all = low >= min_dot + 1e-9;
-        if (!all) {
-            all = std::all_of(cell.members.begin(), cell.members.end(),
-                              [&](uint32_t i) { return glm::dot(faces[inc.corners[i] / 3].normal, own) >= min_dot; });
-        }
-        if (all) {
+        if (low >= min_dot + 1e-9) {
             sum.add(cell.sum.vector, cell.sum.total, cell.sum.first);
             continue;
         }
+        // Member by member, in one pass: the bucket's own sum where every member counts, else theirs.
+        Sum part;
+        size_t counted = 0;
         for (uint32_t i : cell.members) {
             const Face& face = faces[inc.corners[i] / 3];
             if (glm::dot(face.normal, own) < min_dot) continue;
             const double w = weight[inc.corners[i]];
-            sum.add(w * face.normal, w, i);
+            part.add(w * face.normal, w, i);
+            ++counted;
         }
+        const Sum& taken = counted == cell.members.size() ? cell.sum : part;
+        if (counted) sum.add(taken.vector, taken.total, taken.first);
     }
     return sum.normal(faces, inc);
 }
@@ -272,7 +273,7 @@ void compute_vertex_normals(Mesh& mesh, NormalMode mode, double crease_angle_deg
     for (uint32_t g = 0; g < groups; ++g)
         if ((whole[g] = every_face_counts(g))) shared[g] = group_normal(g, nullptr);
     // A position that many faces share where the crease splits (a cone's apex): each corner would sum
-    // them all, k² for k faces (100,000 took 17 s). There the faces are bucketed by normal once, and a
+    // them all, k² for k faces (100,000 took 17-27 s). There the faces are bucketed by normal once, and a
     // corner takes or leaves a whole bucket where it can tell from the bucket's bounds.
     std::unordered_map<uint32_t, NormalCells> cells;
     const auto corner_normal = [&](size_t c) -> glm::vec3 {
