@@ -88,7 +88,7 @@ int k_of(int level) { return std::max(1, level / 8); }
 std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir) {
     std::vector<SweepScene> out;
     for (const Builtin& b : kBuiltins)
-        out.push_back({b.name, parse_scene(b.json, std::string(b.name) + ".json", "."), {}, b.purpose, "built-in scene " + std::string(b.name)});
+        out.push_back({b.name, parse_scene(b.json, std::string(b.name) + ".json", "."), {}, b.purpose, {}});
     std::filesystem::create_directories(work_dir);
     const std::filesystem::path obj = work_dir / "icosahedron.obj";
     write_file(obj, kIcosahedronObj);
@@ -96,8 +96,8 @@ std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir) {
     s.name = "obj-icosahedron";
     s.obj = obj;
     s.purpose = "an OBJ mesh (an icosahedron with averaged normals): no analytic form, so the reference is phong, finer";
-    s.source = "built-in scene " + s.name;
     out.push_back(s);
+    for (SweepScene& scene : out) scene.source = "built-in scene " + scene.name;
     return out;
 }
 

@@ -51,6 +51,13 @@ Variant reference_model(const Variant& v) {
     return m;
 }
 
+// What a variant's reference is called in a message: "analytic phong reference", or "phong reference
+// at tessellation 32" for a mesh without an analytic form (drawn finer by the reference factor).
+std::string reference_name(const SweepScene& scene, const Variant& model, const SweepSettings& s) {
+    if (analytic(scene)) return "analytic " + model.name + " reference";
+    return model.name + " reference at tessellation " + std::to_string(s.finest_level * s.reference_factor);
+}
+
 // Runs `work`. An InputError or EnvironmentError from it (a mesh past the device's largest
 // allocation, an out-of-memory) is thrown again with `where` in front: a sweep of several scenes,
 // variants and levels must say which one failed, and the renderer knows none of them.
@@ -125,10 +132,7 @@ Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, i
 
 Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& s) {
     const Variant model = reference_model(variant);
-    const std::string where = analytic(scene) ? ", the analytic " + model.name + " reference"
-                                              : ", the " + model.name + " reference at tessellation " +
-                                                    std::to_string(s.finest_level * s.reference_factor);
-    return labelled(scene.source + where, [&] { return reference_of(ctx, scene, model, s); });
+    return labelled(scene.source + ", the " + reference_name(scene, model, s), [&] { return reference_of(ctx, scene, model, s); });
 }
 
 Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
@@ -219,17 +223,14 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
     for (const Variant& v : variants) {
         const Variant model = reference_model(v);
         if (!references.count(model.shading)) {
-            const int fine_level = s.finest_level * s.reference_factor;
-            const std::string where = analytic(scene) ? ", the light arc's analytic " + model.name + " reference"
-                                                      : ", the light arc's " + model.name + " reference at tessellation " +
-                                                            std::to_string(fine_level);
-            references[model.shading] = labelled(scene.source + where, [&] {
+            references[model.shading] = labelled(scene.source + ", the light arc's " + reference_name(scene, model, s), [&] {
                 if (analytic(scene))
                     return highlights_along(
                         ctx, reference_scene(prepared), reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
                         reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading), positions);
-                return highlights_along(ctx, prepare_at_level(scene, fine_level), options_for(model, s, true, SHADELAB_TERM_ALL),
-                                        options_for(model, s, false, SHADELAB_TERM_SPECULAR), positions);
+                return highlights_along(ctx, prepare_at_level(scene, s.finest_level * s.reference_factor),
+                                        options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR),
+                                        positions);
             });
             out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
         }
