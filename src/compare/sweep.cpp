@@ -72,19 +72,35 @@ auto labelled(const std::string& where, Work&& work) -> decltype(work()) {
     }
 }
 
-Reference reference_of(Context& ctx, const SweepScene& scene, const Variant& model, const SweepSettings& s) {
-    Reference ref;
+// How a variant's reference is drawn, for the sweep and the light arc alike: the scene's surfaces
+// ray-cast where they have an analytic form (through bounding boxes, which no level changes), else the
+// mesh at the finest level times the reference factor; in either case in the reference's model.
+struct ReferenceDraw {
+    PreparedScene scene;
+    RenderOptions ids, specular;  // the colour with the ID attachment, and the specular term alone
+    std::string kind;             // for the results: "analytic ray-cast", or "phong at tessellation 1024"
+};
+
+ReferenceDraw reference_draw(const SweepScene& scene, const Variant& model, const SweepSettings& s) {
+    ReferenceDraw d{{}, options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR), {}};
     if (analytic(scene)) {
-        const PreparedScene boxes = reference_scene(prepare_at_level(scene, 8));
-        ref.shot = shoot(ctx, boxes, reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
-                         reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading));
-        ref.kind = "analytic ray-cast";
+        d.scene = reference_scene(prepare_at_level(scene, 8));
+        d.ids = reference_options(d.ids, model.shading);
+        d.specular = reference_options(d.specular, model.shading);
+        d.kind = "analytic ray-cast";
     } else {
         const int level = s.finest_level * s.reference_factor;
-        const PreparedScene fine = prepare_at_level(scene, level);
-        ref.shot = shoot(ctx, fine, options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR));
-        ref.kind = model.name + " at tessellation " + std::to_string(level);
+        d.scene = prepare_at_level(scene, level);
+        d.kind = model.name + " at tessellation " + std::to_string(level);
     }
+    return d;
+}
+
+Reference reference_of(Context& ctx, const SweepScene& scene, const Variant& model, const SweepSettings& s) {
+    const ReferenceDraw draw = reference_draw(scene, model, s);
+    Reference ref;
+    ref.shot = shoot(ctx, draw.scene, draw.ids, draw.specular);
+    ref.kind = draw.kind;
     return ref;
 }
 
@@ -224,13 +240,8 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
         const Variant model = reference_model(v);
         if (!references.count(model.shading)) {
             references[model.shading] = labelled(scene.source + ", the light arc's " + reference_name(scene, model, s), [&] {
-                if (analytic(scene))
-                    return highlights_along(
-                        ctx, reference_scene(prepared), reference_options(options_for(model, s, true, SHADELAB_TERM_ALL), model.shading),
-                        reference_options(options_for(model, s, false, SHADELAB_TERM_SPECULAR), model.shading), positions);
-                return highlights_along(ctx, prepare_at_level(scene, s.finest_level * s.reference_factor),
-                                        options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR),
-                                        positions);
+                const ReferenceDraw draw = reference_draw(scene, model, s);
+                return highlights_along(ctx, draw.scene, draw.ids, draw.specular, positions);
             });
             out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
         }
