@@ -238,6 +238,7 @@ TEST(Obj, OutOfRangeIndicesNameFileAndLine) {
     expect_error("bad_index.obj", "bad_index.obj:6: vertex index out of range in '5'");
     expect_error("negative_overflow_index.obj", "negative_overflow_index.obj:4:");
     expect_error("negative_overflow_index.obj", "'-4'");
+    expect_error("negative_overflow_index.obj", "(it counts back past the first vertex)");
     expect_error("bad_normal_index.obj", "bad_normal_index.obj:5: normal index out of range");
     // Line numbers count \r\n as one line end.
     expect_error("crlf_bad_index.obj", "crlf_bad_index.obj:5:");
@@ -280,11 +281,34 @@ TEST(Obj, FaceCornersThatAreNotIndicesAreErrors) {
     EXPECT_EQ(parse_error(v + "f /1 2 3\n"), "t.obj:5: face corner '/1' has no vertex index");
     EXPECT_EQ(parse_error(v + "f 1/1/1/1 2 3\n"), "t.obj:5: face corner '1/1/1/1' has more than three indices (v/vt/vn)");
     EXPECT_EQ(parse_error(v + "f 1// 2 3\n"), "t.obj:5: face corner '1//' has an empty normal index");
+    EXPECT_EQ(parse_error(v + "f 1/ 2 3\n"), "t.obj:5: face corner '1/' has an empty texture coordinate index");
     EXPECT_EQ(parse_error(v + "f 1/1 2/1 3/2\n"),
               "t.obj:5: texture coordinate index out of range in '3/2' (the file has 1 texture coordinate)");
+    // A relative index counts back from what was read before its line: one normal so far, so -2 is
+    // out of range, though the file has two by its end (this once read as a corner without a normal).
+    EXPECT_EQ(parse_error(v + "vn 0 0 1\nf 1//1 2//1 3//-2\nvn 0 0 1\n"),
+              "t.obj:6: normal index out of range in '3//-2' (it counts back past the first normal)");
     // The forms that are right still load, relative indices and an empty texture slot included.
     EXPECT_EQ(parse_obj(v + "f 1/1 2/-1 -1/1\n", "t.obj").triangle_count(), 1u);
     EXPECT_EQ(parse_obj(v + "vn 0 0 1\nf 1//1 2/1/1 3//-1\n", "t.obj").normals.size(), 3u);
+}
+
+// Coordinates are checked as tinyobjloader reads them: decimal. strtod, which the check once used, also
+// reads hexadecimal, which tinyobjloader reads as 0, so the first file drew its second vertex at the
+// origin.
+TEST(Obj, CoordinatesAreDecimalNumbers) {
+    EXPECT_EQ(parse_error("v 0 0 0\nv 0x1p1 0 0\nv 0 2 0\nf 1 2 3\n"), "t.obj:2: vertex coordinate '0x1p1' is not a number");
+    EXPECT_EQ(parse_error("v 0 0 0\nv +-1 0 0\nv 0 2 0\nf 1 2 3\n"), "t.obj:2: vertex coordinate '+-1' is not a number");
+    // strtod skips a leading form feed as white space; tinyobjloader reads the word as 0.
+    EXPECT_EQ(parse_error("v 0 0 0\nv \f2 0 0\nv 0 2 0\nf 1 2 3\n"), "t.obj:2: vertex coordinate '\f2' is not a number");
+    EXPECT_EQ(parse_error("v 0 0 0\nv 1 0 0\nv 0 1 1e400\nf 1 2 3\n"), "t.obj:3: vertex coordinate '1e400' is not finite");
+    // The decimal forms load, with their values: signs, a point at either end, exponents, and a number
+    // too small for a double, which is 0. Indices may carry a '+' as well.
+    const Mesh mesh = parse_obj("v +1 -.5 5.\nv 1e0 2E-1 +.25e+1\nv 1e-400 0 -0\nf +1 2 +3\n", "t.obj");
+    ASSERT_EQ(mesh.positions.size(), 3u);
+    const glm::vec3 expected[3] = {{1, -0.5f, 5}, {1, 0.2f, 2.5f}, {0, 0, 0}};
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(mesh.positions[i][k], expected[i][k]) << "vertex " << i << ", coordinate " << k;
 }
 
 TEST(Obj, MissingFileOrDirectoryIsAnError) {

@@ -8,8 +8,8 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -108,23 +108,32 @@ std::string_view next_word(std::string_view& s) {
     return word;
 }
 
-// Checks the first three numbers of a "v" or "vn" line: present, numbers, and finite as floats.
-// (strtod follows LC_NUMERIC; the program keeps the "C" locale.)
+// std::from_chars takes no leading '+', which strtod, atoi and tinyobjloader all take.
+const char* skip_plus(const char* first, const char* last) {
+    return last - first > 1 && *first == '+' && first[1] != '+' && first[1] != '-' ? first + 1 : first;
+}
+
+// Checks the first three numbers of a "v" or "vn" line: present, decimal numbers, and finite as floats.
+// std::from_chars reads exactly the decimal forms tinyobjloader reads; strtod also takes hexadecimal,
+// which tinyobjloader reads as 0 (a coordinate "0x1p1" once drew a vertex at 0 instead of 2).
 void check_coordinates(const std::string& name, size_t line, std::string_view rest, const char* what) {
     for (size_t i = 0; i < 3; ++i) {
         const std::string_view word = next_word(rest);
-        const auto bad = [&](const std::string& why) { fail(at_line(name, line), std::string(what) + why); };
+        // The message is built only on failure, echoing at most 32 characters of the word.
+        const auto bad = [&](const std::string& why) {
+            const std::string shown = word.size() > 32 ? std::string(word.substr(0, 32)) + "..." : std::string(word);
+            fail(at_line(name, line), std::string(what) + (word.empty() ? why : " coordinate '" + shown + "' " + why));
+        };
         if (word.empty()) bad(" needs 3 coordinates, has " + std::to_string(i));
-        const std::string text(word);
-        // Echo at most 32 characters of it, so that the message stays a short line.
-        const std::string shown = text.size() > 32 ? text.substr(0, 32) + "..." : text;
-        char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        if (end != text.c_str() + text.size()) bad(" coordinate '" + shown + "' is not a number");
-        if (!std::isfinite(value)) bad(" coordinate '" + shown + "' is not finite");
-        if (std::fabs(value) > std::numeric_limits<float>::max()) {
-            bad(" coordinate '" + shown + "' is too large for a float (not finite)");
-        }
+        const char* last = word.data() + word.size();
+        double value = 0;
+        const auto [end, error] = std::from_chars(skip_plus(word.data(), last), last, value);
+        if (end != last) bad("is not a number");
+        // Past a double's range either way: strtod tells an overflow (infinite) from an underflow (0,
+        // which tinyobjloader reads too).
+        if (error == std::errc::result_out_of_range) value = std::strtod(std::string(word).c_str(), nullptr);
+        if (!std::isfinite(value)) bad("is not finite");
+        if (std::fabs(value) > std::numeric_limits<float>::max()) bad("is too large for a float (not finite)");
     }
 }
 
@@ -142,15 +151,15 @@ void check_corner(const std::string& name, size_t line, std::string_view corner)
         const std::string_view index = rest.substr(0, slash);
         if (part > 2) bad("has more than three indices (v/vt/vn)");
         if (index.empty() && part != 1) bad(part == 0 ? "has no vertex index" : "has an empty normal index");
+        // An empty texture slot is only the middle of "v//vn"; "v/" alone is no form of corner.
+        if (index.empty() && part == 1 && slash == std::string_view::npos) bad("has an empty texture coordinate index");
         if (!index.empty()) {
-            const std::string text(index);
-            char* end = nullptr;
-            errno = 0;
-            const long long value = std::strtoll(text.c_str(), &end, 10);
-            if (end != text.c_str() + text.size() || !std::isdigit(static_cast<unsigned char>(text.back())))
-                bad("is not made of integers");
-            if (value == 0) bad("has index 0 (OBJ indices start at 1; negative ones count back)");
-            if (errno == ERANGE || value > std::numeric_limits<int>::max() || value < -std::numeric_limits<int>::max())
+            const char* last = index.data() + index.size();
+            long long value = 0;
+            const auto [end, error] = std::from_chars(skip_plus(index.data(), last), last, value);
+            if (end != last) bad("is not made of integers");
+            if (value == 0 && error != std::errc::result_out_of_range) bad("has index 0 (OBJ indices start at 1; negative ones count back)");
+            if (error == std::errc::result_out_of_range || value > std::numeric_limits<int>::max() || value < -std::numeric_limits<int>::max())
                 bad("has an index too large for any file");
         }
         if (slash == std::string_view::npos) break;
@@ -204,6 +213,62 @@ struct StringReader : std::streambuf {
         setg(data, data, data + text.size());
     }
 };
+
+constexpr int kAbsent = -1;  // a corner without a normal or a texture coordinate
+constexpr int kBefore = -2;  // a relative index that reaches back past the first element
+
+// A corner's index as written (1-based, negative counting back from the `count` read so far, 0 where
+// the slot is empty), made 0-based as tinyobjloader's LoadObj makes it.
+int resolve(int written, size_t count) {
+    if (written > 0) return written - 1;
+    if (written == 0) return kAbsent;
+    const long long at = static_cast<long long>(count) + written;
+    return at < 0 ? kBefore : static_cast<int>(at);
+}
+
+// What tinyobjloader's callbacks hand over, in file order. Its LoadObj builds a vector of corners for
+// each face and then its shapes (most of its time on a mesh like the bunny), none of which is used here.
+struct Collected {
+    const std::vector<FaceLine>* faces;  // the scan's, to match each face against its line
+    std::vector<float> positions, normals;
+    size_t texcoords = 0;
+    std::vector<tinyobj::index_t> corners;
+    size_t faces_seen = 0;
+    bool matches = true;  // every face has the corners its line has
+};
+
+Collected collect(const std::string& text, const std::vector<FaceLine>& faces, const std::string& name) {
+    Collected c;
+    c.faces = &faces;
+    tinyobj::callback_t cb;
+    cb.vertex_cb = [](void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z, tinyobj::real_t) {
+        std::vector<float>& to = static_cast<Collected*>(user)->positions;
+        to.insert(to.end(), {x, y, z});
+    };
+    cb.normal_cb = [](void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z) {
+        std::vector<float>& to = static_cast<Collected*>(user)->normals;
+        to.insert(to.end(), {x, y, z});
+    };
+    cb.texcoord_cb = [](void* user, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t) { ++static_cast<Collected*>(user)->texcoords; };
+    cb.index_cb = [](void* user, tinyobj::index_t* corners, int count) {
+        Collected& to = *static_cast<Collected*>(user);
+        const std::vector<FaceLine>& lines = *to.faces;
+        to.matches = to.matches && to.faces_seen < lines.size() && lines[to.faces_seen].count == size_t(count);
+        ++to.faces_seen;
+        for (int k = 0; k < count; ++k) {
+            to.corners.push_back({resolve(corners[k].vertex_index, to.positions.size() / 3),
+                                  resolve(corners[k].normal_index, to.normals.size() / 3), resolve(corners[k].texcoord_index, to.texcoords)});
+        }
+    };
+    StringReader reader(text);
+    std::istream stream(&reader);
+    std::string warnings, errors;
+    // No material reader: materials are not used here, so a missing .mtl file is no error. (rc10's
+    // callback reader reports no errors of its own; the scan has made them already.)
+    if (!tinyobj::LoadObjWithCallback(stream, cb, &c, nullptr, &warnings, &errors) || !errors.empty()) fail(name, one_line(errors));
+    c.matches = c.matches && c.faces_seen == faces.size();
+    return c;
+}
 
 bool inside_or_on(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& q,
                   const glm::dvec3& normal) {
@@ -276,88 +341,87 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
     if (text.size() > size_t(kMaxFileBytes)) fail(name, "too large: at most 512 MiB");
     const std::vector<FaceLine> face_lines = scan(name, text);
 
-    // No material reader: materials are not used here, so a missing .mtl file is no error.
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warnings, errors;
-    StringReader reader(text);
-    std::istream stream(&reader);
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warnings, &errors, &stream, nullptr,
-                          /*triangulate=*/false, /*default_vcols_fallback=*/false)) {
-        fail(name, one_line(errors));
-    }
-    for (float x : attrib.vertices) {
+    const Collected c = collect(text, face_lines, name);
+    for (float x : c.positions) {
         if (!std::isfinite(x)) fail(name, "a vertex coordinate is not finite");
     }
-    for (float x : attrib.normals) {
+    for (float x : c.normals) {
         if (!std::isfinite(x)) fail(name, "a normal coordinate is not finite");
     }
+    if (!c.matches) fail(name, "unsupported face syntax (faces do not match their lines)");
+    const std::vector<tinyobj::index_t>& corners = c.corners;
 
-    // Shapes hold the faces in file order, so the scan's list gives each face its line and size (the
-    // shapes' own per-face counts are bytes, and wrap at 256).
-    std::vector<tinyobj::index_t> corners;
-    for (const tinyobj::shape_t& shape : shapes) {
-        corners.insert(corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
-    }
-    size_t scanned = 0;
-    for (const FaceLine& face : face_lines) scanned += face.count;
-    if (scanned != corners.size()) fail(name, "unsupported face syntax (faces do not match their lines)");
-
-    const int position_count = static_cast<int>(attrib.vertices.size() / 3);
-    const int normal_count = static_cast<int>(attrib.normals.size() / 3);
-    const int texcoord_count = static_cast<int>(attrib.texcoords.size() / 2);
+    const int position_count = static_cast<int>(c.positions.size() / 3);
+    const int normal_count = static_cast<int>(c.normals.size() / 3);
+    const int texcoord_count = static_cast<int>(c.texcoords);
     bool has_normals = true;
     size_t next = 0;
     for (const FaceLine& face : face_lines) {
         for (size_t k = 0; k < face.count; ++k, ++next) {
             const tinyobj::index_t& corner = corners[next];
-            const auto out_of_range = [&](const char* what, int count, const char* plural) {
-                fail(at_line(name, face.line), std::string(what) + " index out of range in '" + written_corner(face, k) +
-                                                   "' (the file has " + std::to_string(count) + " " + (count == 1 ? what : plural) + ")");
+            // A relative index is resolved against what was read before its line, not the whole file.
+            const auto out_of_range = [&](int index, const char* what, int count, const char* plural) {
+                const std::string why = index == kBefore ? std::string("it counts back past the first ") + what
+                                                         : "the file has " + std::to_string(count) + " " + (count == 1 ? what : plural);
+                fail(at_line(name, face.line), std::string(what) + " index out of range in '" + written_corner(face, k) + "' (" + why + ")");
             };
             if (corner.vertex_index < 0 || corner.vertex_index >= position_count) {
-                out_of_range("vertex", position_count, "vertices");
+                out_of_range(corner.vertex_index, "vertex", position_count, "vertices");
             }
-            // -1 is tinyobjloader's "no normal"; a relative index that lands on -1 reads the same, and so is
-            // taken as a missing normal (the normals are then recomputed).
-            if (corner.normal_index < -1 || corner.normal_index >= normal_count) {
-                out_of_range("normal", normal_count, "normals");
+            if (corner.normal_index < kAbsent || corner.normal_index >= normal_count) {
+                out_of_range(corner.normal_index, "normal", normal_count, "normals");
             }
             if (corner.normal_index < 0) has_normals = false;
             // Texture coordinates are not used, but one that points nowhere still marks a broken file.
-            if (corner.texcoord_index < -1 || corner.texcoord_index >= texcoord_count) {
-                out_of_range("texture coordinate", texcoord_count, "texture coordinates");
+            if (corner.texcoord_index < kAbsent || corner.texcoord_index >= texcoord_count) {
+                out_of_range(corner.texcoord_index, "texture coordinate", texcoord_count, "texture coordinates");
             }
         }
     }
 
-    // A vertex is a (position, normal) pair; without normals, the position alone.
+    // A vertex is a (position, normal) pair; without normals, the position alone. Most positions come
+    // with one normal, so each position's first vertex is found by its index, and only the later pairs
+    // of a position with another normal (a crease in the file) by a hash. Vertices are made in the order
+    // their pairs are first seen, either way.
     Mesh mesh;
     bool zero_normal = false;
-    std::unordered_map<uint64_t, uint32_t> vertex_of;
-    const auto vertex = [&](const tinyobj::index_t& corner) {
-        const int n = has_normals ? corner.normal_index : 0;
-        const uint64_t key = (uint64_t(uint32_t(corner.vertex_index)) << 32) | uint32_t(n);
-        auto [it, added] = vertex_of.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
-        if (added) {
-            const float* p = &attrib.vertices[3 * size_t(corner.vertex_index)];
-            mesh.positions.emplace_back(p[0], p[1], p[2]);
-            if (has_normals) {
-                const float* q = &attrib.normals[3 * size_t(n)];
-                const glm::dvec3 normal(q[0], q[1], q[2]);
-                const double length = glm::length(normal);
-                zero_normal = zero_normal || !(length > 0);
-                mesh.normals.push_back(length > 0 ? glm::vec3(normal / length) : glm::vec3(0, 0, 1));
-            }
+    constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+    std::vector<uint32_t> first_vertex(size_t(position_count), kNone);
+    std::vector<int> first_normal(has_normals ? size_t(position_count) : 0);
+    std::unordered_map<uint64_t, uint32_t> other_vertex;
+    const auto make_vertex = [&](const tinyobj::index_t& corner) {
+        const float* p = &c.positions[3 * size_t(corner.vertex_index)];
+        mesh.positions.emplace_back(p[0], p[1], p[2]);
+        if (has_normals) {
+            const float* q = &c.normals[3 * size_t(corner.normal_index)];
+            const glm::dvec3 normal(q[0], q[1], q[2]);
+            const double length = glm::length(normal);
+            zero_normal = zero_normal || !(length > 0);
+            mesh.normals.push_back(length > 0 ? glm::vec3(normal / length) : glm::vec3(0, 0, 1));
         }
-        return it->second;
+        return static_cast<uint32_t>(mesh.positions.size() - 1);
+    };
+    const auto vertex = [&](const tinyobj::index_t& corner) {
+        const size_t at = size_t(corner.vertex_index);
+        if (first_vertex[at] == kNone) {
+            if (has_normals) first_normal[at] = corner.normal_index;
+            return first_vertex[at] = make_vertex(corner);
+        }
+        if (!has_normals || first_normal[at] == corner.normal_index) return first_vertex[at];
+        const uint64_t key = (uint64_t(uint32_t(corner.vertex_index)) << 32) | uint32_t(corner.normal_index);
+        const auto found = other_vertex.find(key);
+        if (found != other_vertex.end()) return found->second;
+        return other_vertex[key] = make_vertex(corner);
     };
 
     std::vector<glm::dvec3> polygon;
     std::vector<uint32_t> ids, triangles;
     next = 0;
     for (const FaceLine& face : face_lines) {
+        if (face.count == 3) {  // what triangulate() makes of a triangle, without its allocations
+            for (size_t k = 0; k < 3; ++k, ++next) mesh.indices.push_back(vertex(corners[next]));
+            continue;
+        }
         polygon.clear();
         ids.clear();
         triangles.clear();
