@@ -26,6 +26,7 @@ bad_input(obj_negative_index "negative_overflow_index.obj:4: vertex index out of
 bad_input(obj_short_face "two_vertex_face.obj:5: face needs at least 3 vertices, has 2" ${DATA}/two_vertex_face.obj)
 bad_input(obj_nan "nan_coord.obj:2: vertex coordinate 'nan' is not finite" ${DATA}/nan_coord.obj)
 bad_input(obj_word "word_coord.obj:2:" ${DATA}/word_coord.obj)
+bad_input(obj_hex "hex_coord.obj:3: vertex coordinate '0x1p1' is not a number" ${DATA}/hex_coord.obj)
 bad_input(obj_no_faces "no_faces.obj: no triangles" ${DATA}/no_faces.obj)
 bad_input(obj_empty "empty.obj: no triangles" ${HOSTILE}/empty.obj)
 bad_input(obj_binary "binary.obj:" ${HOSTILE}/binary.obj)
