@@ -79,21 +79,25 @@ bool is_blank(char c) {
 }
 
 // Calls fn(line_number, line) for each line, split as tinyobjloader splits them ("\n", "\r\n" or a
-// lone "\r"), and cut at a NUL as its C-string parsing is.
+// lone "\r"), and cut at a NUL as its C-string parsing is. Each end is found by memchr, the next "\n"
+// kept between lines so that a file of "\r" ends alone is not searched to its end for each line
+// (find_first_of("\r\n") tested every character against the pair with a call each: a fifth of the
+// bunny's read).
 template <class Fn>
 void for_each_line(std::string_view text, Fn fn) {
-    size_t number = 0;
-    while (!text.empty()) {
-        const size_t end = std::min(text.find_first_of("\r\n"), text.size());
-        std::string_view line = text.substr(0, end);
+    const char* const begin = text.data();
+    const size_t size = text.size();
+    const auto find = [&](char c, size_t from, size_t to) {
+        const void* at = std::memchr(begin + from, c, to - from);
+        return at ? size_t(static_cast<const char*>(at) - begin) : to;
+    };
+    size_t number = 0, start = 0, newline = find('\n', 0, size);
+    while (start < size) {
+        if (newline < start) newline = find('\n', start, size);
+        const size_t end = find('\r', start, newline);
         ++number;
-        line = line.substr(0, line.find('\0'));
-        fn(number, line);
-        size_t next = end;
-        if (next < text.size()) {
-            next += (text[next] == '\r' && next + 1 < text.size() && text[next + 1] == '\n') ? 2 : 1;
-        }
-        text.remove_prefix(next);
+        fn(number, std::string_view(begin + start, find('\0', start, end) - start));
+        start = end == size ? size : end + ((begin[end] == '\r' && end + 1 < size && begin[end + 1] == '\n') ? 2 : 1);
     }
 }
 
