@@ -49,7 +49,7 @@ add_library(shadelab_input STATIC
   src/mesh/obj.cpp)
 target_include_directories(shadelab_input PUBLIC src)
 target_compile_definitions(shadelab_input PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 shadelab_warnings(shadelab_input)
 
 add_library(shadelab_core STATIC

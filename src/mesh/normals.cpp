@@ -11,6 +11,8 @@
 #include <string>
 #include <unordered_map>
 
+#include <meshoptimizer.h>
+
 namespace shadelab {
 namespace {
 
@@ -36,18 +38,18 @@ Face make_face(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2)
     return {cross / length, true};
 }
 
-// Exact positions as keys, -0 folded into +0 so that it welds with 0.
-struct PositionKey {
+// A vector's exact bits as a key, -0 folded into +0 so that it equals 0.
+struct VectorBits {
     std::array<uint32_t, 3> bits;
-    bool operator==(const PositionKey&) const = default;
+    bool operator==(const VectorBits&) const = default;
 };
-struct PositionHash {
-    size_t operator()(const PositionKey& k) const {
+struct VectorBitsHash {
+    size_t operator()(const VectorBits& k) const {
         return (size_t(k.bits[0]) * 73856093u) ^ (size_t(k.bits[1]) * 19349663u) ^ (size_t(k.bits[2]) * 83492791u);
     }
 };
-PositionKey key_of(const glm::vec3& p) {
-    PositionKey key{};
+VectorBits key_of(const glm::vec3& p) {
+    VectorBits key{};
     for (int i = 0; i < 3; ++i) {
         const float x = p[i] + 0.0f;  // -0 + 0 = +0
         std::memcpy(&key.bits[i], &x, sizeof x);
@@ -59,11 +61,11 @@ PositionKey key_of(const glm::vec3& p) {
 // exactly where the normals compare equal (they are never NaN).
 struct CopyKey {
     uint32_t vertex;
-    PositionKey normal;
+    VectorBits normal;
     bool operator==(const CopyKey&) const = default;
 };
 struct CopyHash {
-    size_t operator()(const CopyKey& k) const { return PositionHash{}(k.normal) ^ (size_t(k.vertex) * 2654435761u); }
+    size_t operator()(const CopyKey& k) const { return VectorBitsHash{}(k.normal) ^ (size_t(k.vertex) * 2654435761u); }
 };
 
 // The corners (3 * face + k) around each welded position, in face order, as offsets into one array.
@@ -73,15 +75,18 @@ struct Incidence {
     std::vector<uint32_t> corners;
 };
 
+// Positions are welded by their exact bits, -0 folded into +0 first so that it welds with 0. The groups
+// are numbered in the order of their first vertices, by meshoptimizer's remap (an open-addressed
+// table: a node-based unordered_map of the positions was half the normals of a 10^6-triangle mesh,
+// counting its frees).
 Incidence weld(const Mesh& mesh) {
     Incidence inc;
-    std::unordered_map<PositionKey, uint32_t, PositionHash> group_of_position;
-    inc.group_of_vertex.reserve(mesh.positions.size());
-    for (const glm::vec3& p : mesh.positions) {
-        auto [it, added] = group_of_position.emplace(key_of(p), static_cast<uint32_t>(group_of_position.size()));
-        inc.group_of_vertex.push_back(it->second);
-    }
-    inc.start.assign(group_of_position.size() + 1, 0);
+    const size_t n = mesh.positions.size();
+    std::vector<glm::vec3> folded(n);
+    for (size_t i = 0; i < n; ++i) folded[i] = mesh.positions[i] + glm::vec3(0.0f);  // -0 + 0 = +0
+    inc.group_of_vertex.resize(n);
+    const size_t groups = n ? meshopt_generateVertexRemap(inc.group_of_vertex.data(), nullptr, n, folded.data(), n, sizeof(glm::vec3)) : 0;
+    inc.start.assign(groups + 1, 0);
     for (uint32_t v : mesh.indices) ++inc.start[inc.group_of_vertex[v] + 1];
     for (size_t g = 1; g < inc.start.size(); ++g) inc.start[g] += inc.start[g - 1];
     inc.corners.resize(mesh.indices.size());
