@@ -42,6 +42,32 @@ TEST(CompareSubdivide, SplitsEachTriangleIntoKSquaredOnTheSameSurface) {
     EXPECT_EQ(subdivide(cube, 1).triangle_count(), cube.triangle_count());
 }
 
+// The split makes (k + 1)(k + 2) / 2 vertices a triangle, so the cube's 12 pass the limit of 2^25 at
+// k = 2364 (33,573,540) and not at 2363 (33,545,160). The refusal comes before any vertex is made, and
+// check_split finds it without splitting.
+TEST(CompareSubdivide, RefusesASplitPastTheVertexLimitBeforeMakingIt) {
+    try {
+        subdivide(make_cube(), 2364);
+        ADD_FAILURE() << "split";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "12 triangles, each split into 2364x2364, would make 33573540 vertices, at most 33554432");
+    }
+    SweepScene s;
+    s.source = "cube scene";
+    s.scene.objects.resize(1);
+    s.scene.objects[0].mesh.primitive = Primitive::Cube;
+    EXPECT_NO_THROW(check_split(s, 8 * 2363));
+    try {
+        check_split(s, 8 * 2364);
+        ADD_FAILURE() << "not refused";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "cube scene at tessellation 18912: 12 triangles, each split into 2364x2364, would make 33573540 vertices, at most 33554432");
+    }
+    // Spheres are not split, whatever the level (their own limit is make_sphere's).
+    s.scene.objects[0].mesh.primitive = Primitive::Sphere;
+    EXPECT_NO_THROW(check_split(s, 8 * 2364));
+}
+
 Row row(const std::string& scene, const std::string& shading, double rmse, double ms, uint64_t invocations) {
     Row r;
     r.scene = scene;

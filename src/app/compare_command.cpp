@@ -231,6 +231,20 @@ int run_compare(const CompareArgs& a) {
         scenes.push_back(std::move(scene));
     }
 
+    // A mesh is split (level / 8)^2 ways a triangle, and drawn for a scene without an analytic form at the
+    // reference factor times the finest level: a dense OBJ at the default levels would fill the memory
+    // (or hang in the split) after the other scenes had been swept, so it is refused before any.
+    for (const SweepScene& scene : scenes) {
+        const int finest = analytic(scene) ? settings.finest_level : settings.finest_level * settings.reference_factor;
+        try {
+            check_split(scene, finest);
+        } catch (const InputError& e) {
+            throw InputError(std::string(e.what()) + (analytic(scene) ? "" : " (its reference, at " + std::to_string(settings.reference_factor) +
+                                                                              " times the finest level)") +
+                             ": sweep coarser --tessellations");
+        }
+    }
+
     // Every configuration in a fixed order, so that shards agree on who runs what.
     struct Config { size_t scene, variant; int level; };
     std::vector<Config> configs;

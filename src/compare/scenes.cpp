@@ -7,6 +7,7 @@
 
 #include "compare/reference.h"
 #include "mesh/normals.h"
+#include "mesh/primitives.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -130,8 +131,42 @@ std::vector<int> geometric_levels(int coarse, int fine, int count) {
     return out;
 }
 
+namespace {
+
+// subdivide() makes (k + 1)(k + 2) / 2 vertices for each triangle, sharing none between triangles.
+void require_split(const Mesh& mesh, int k) {
+    const double vertices = double(mesh.triangle_count()) * (k + 1.0) * (k + 2.0) / 2.0;
+    if (vertices <= kMaxMeshVertices) return;
+    throw InputError(std::to_string(mesh.triangle_count()) + " triangles, each split into " + std::to_string(k) + "x" +
+                     std::to_string(k) + ", would make " + std::to_string(static_cast<long long>(vertices)) + " vertices, at most " +
+                     std::to_string(static_cast<long long>(kMaxMeshVertices)));
+}
+
+// The objects prepare_at_level splits: cubes and OBJ meshes.
+bool is_split(const SweepScene& s, size_t object) {
+    if (!s.obj.empty()) return true;
+    const Primitive p = s.scene.objects[object].mesh.primitive;
+    return p == Primitive::Cube || p == Primitive::File;
+}
+
+} // namespace
+
+void check_split(const SweepScene& scene, int level) {
+    if (k_of(level) <= 1) return;
+    const PreparedScene coarse = prepare_at_level(scene, 8);  // nothing split yet
+    for (size_t i = 0; i < coarse.objects.size(); ++i) {
+        if (!is_split(scene, i)) continue;
+        try {
+            require_split(coarse.objects[i].mesh, k_of(level));
+        } catch (const InputError& e) {
+            throw InputError(scene.source + " at tessellation " + std::to_string(level) + ": " + e.what());
+        }
+    }
+}
+
 Mesh subdivide(const Mesh& mesh, int k) {
     if (k <= 1) return mesh;
+    require_split(mesh, k);
     Mesh out;
     const bool normals = !mesh.normals.empty();
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -175,8 +210,8 @@ PreparedScene prepare_at_level(const SweepScene& s, int level) {
     }
     PreparedScene p = prepare_scene(scene);
     for (size_t i = 0; i < p.objects.size(); ++i) {
+        if (!is_split(s, i)) continue;
         const Object& o = scene.objects[i];
-        if (o.mesh.primitive != Primitive::Cube && o.mesh.primitive != Primitive::File) continue;
         Mesh& mesh = p.objects[i].mesh;
         mesh = subdivide(mesh, k_of(level));
         // A cube's averaged normals belong to the split mesh, as a finely built cube would have them; an

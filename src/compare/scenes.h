@@ -33,8 +33,14 @@ std::vector<int> geometric_levels(int coarse, int fine, int count);
 PreparedScene prepare_at_level(const SweepScene& scene, int level);
 
 // Each triangle split into k x k by a regular barycentric grid; positions interpolated linearly
-// (the surface does not change), normals interpolated and renormalised.
+// (the surface does not change), normals interpolated and renormalised. Throws InputError, before
+// splitting anything, where the result would pass kMaxMeshVertices (mesh/primitives.h).
 Mesh subdivide(const Mesh& mesh, int k);
+
+// Throws the InputError that prepare_at_level(scene, level) would throw for a split past that limit
+// ("SOURCE at tessellation L: ..."), splitting nothing: the bunny's 69,666 triangles at the default
+// reference level, 1024, would be 584M vertices. `compare` checks its finest level before it starts.
+void check_split(const SweepScene& scene, int level);
 
 // True if every object has an exact implicit form, so the reference is the analytic ray-cast.
 bool analytic(const SweepScene& scene);

@@ -17,18 +17,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Far more than any scene needs (a 4096 x 4096 sphere), and small enough that the vertex and index
-// counts, and the memory they take, cannot overflow.
-constexpr double kMaxVertices = 1 << 25;
-
 void require(bool ok, const std::string& what) {
     if (!ok) throw InputError(what);
 }
 
 void require_vertex_count(const char* primitive, double count) {
-    require(count <= kMaxVertices, std::string(primitive) + ": too many vertices (" +
+    require(count <= kMaxMeshVertices, std::string(primitive) + ": too many vertices (" +
                                        std::to_string(static_cast<long long>(count)) + ", at most " +
-                                       std::to_string(static_cast<long long>(kMaxVertices)) + ")");
+                                       std::to_string(static_cast<long long>(kMaxMeshVertices)) + ")");
 }
 
 uint32_t add_vertex(Mesh& mesh, const glm::dvec3& position, const glm::dvec3& normal) {

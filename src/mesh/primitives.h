@@ -4,6 +4,11 @@
 
 namespace shadelab {
 
+// The most vertices a mesh built here (or split by `compare`) may have: far more than any scene needs
+// (a 4096 x 4096 sphere), and few enough that the vertex and index counts, and the memory they take,
+// cannot overflow.
+constexpr double kMaxMeshVertices = 1 << 25;
+
 // UV sphere of radius 1, poles on +-Y. segments >= 3 around Y, rings >= 2 from pole to pole.
 // Pole caps are single triangles (no zero-area triangles are emitted).
 Mesh make_sphere(int segments, int rings);
