@@ -33,6 +33,8 @@ cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, benc
 cli_test(option_before_command 2 "--frob: unknown option; options follow a command" --frob)
 cli_test(no_command 2 "a command is required: render, compare, view or bench")
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
+# A write that fails after the open (a full disk): stb's writer ignored it, and this exited 0.
+cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on device" render --size 16x16 --output /dev/full)
 
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
 set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)

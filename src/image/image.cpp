@@ -7,6 +7,8 @@
 #include <zlib.h>
 
 #include "util/error.h"
+#include "util/files.h"
+#include "util/scope.h"
 
 namespace {
 
@@ -69,8 +71,13 @@ void write_png(const std::filesystem::path& path, const std::vector<uint8_t>& rg
     // the default scene at 512x512 took 32.3 ms and 97,950 bytes with stb's defaults, 7 ms and 82,876 here.
     stbi_write_force_png_filter = 0;
     stbi_write_png_compression_level = 1;
-    if (!stbi_write_png(path.c_str(), width, height, 4, rgba8.data(), width * 4))
-        throw InputError(path.string() + ": cannot write PNG (is the folder there and writable?)");
+    // Encoded in memory and written by write_bytes, not by stbi_write_png, which ignores what fwrite and
+    // fclose return: a full disk left a truncated PNG behind an exit status of 0.
+    int size = 0;
+    unsigned char* png = stbi_write_png_to_mem(rgba8.data(), width * 4, width, height, 4, &size);
+    if (!png) throw EnvironmentError(path.string() + ": cannot encode PNG (out of memory)");
+    const AtScopeEnd release{[png] { STBIW_FREE(png); }};
+    write_bytes(path, png, size_t(size), "PNG");
 }
 
 int64_t count_nonfinite(const FloatRows& image) {

@@ -40,7 +40,8 @@ uint8_t encode_channel(float value, Encoding encoding);
 std::vector<uint8_t> encode_rgba8(const FloatRows& image, Encoding encoding);
 inline std::vector<uint8_t> encode_rgba8(const ImageF& image, Encoding encoding) { return encode_rgba8(rows_of(image), encoding); }
 
-// Writes an 8-bit RGBA PNG. Throws InputError("PATH: cannot write PNG") if the file cannot be written.
+// Writes an 8-bit RGBA PNG. Throws InputError("PATH: cannot write PNG (...)") if the file cannot be
+// opened, EnvironmentError("PATH: cannot write PNG: REASON") if writing it fails (util/files.h).
 void write_png(const std::filesystem::path& path, const std::vector<uint8_t>& rgba8, int width, int height);
 inline void write_png(const std::filesystem::path& path, const ImageF& image, Encoding encoding) {
     write_png(path, encode_rgba8(image, encoding), image.width, image.height);
