@@ -75,6 +75,7 @@ Row row(const std::string& scene, const std::string& shading, double rmse, doubl
     r.error.rmse = rmse;
     r.wall_ms = ms;
     r.fragment_invocations = invocations;
+    r.error.compared = 1000;
     return r;
 }
 
@@ -101,6 +102,23 @@ TEST(CompareRecommend, NeverAPictureWithNaN) {
     ASSERT_EQ(recs.size(), 1u);
     ASSERT_TRUE(recs[0].row);
     EXPECT_EQ(recs[0].row->shading, "phong");
+}
+
+TEST(CompareRecommend, NeverAPictureThatMissesTheReference) {
+    // RMSE 0 over no pixel at all (a variant that discards them all), and over 400 pixels where 600
+    // are covered by one image only; the row that covers as the reference does is recommended, slower.
+    Row none = row("a", "discard", 0.0, 0.1, 1);
+    none.error.compared = 0;
+    none.error.coverage_mismatch = 2340;
+    Row few = row("a", "inside", 0.0, 0.2, 1);
+    few.error.compared = 400;
+    few.error.coverage_mismatch = 600;
+    Row covers = row("a", "phong", 0.005, 0.5, 1);
+    covers.error.coverage_mismatch = 999;  // just fewer than its 1000 compared
+    const auto recs = recommend({none, few, covers}, 0.01);
+    ASSERT_TRUE(recs.at(0).row);
+    EXPECT_EQ(recs[0].row->shading, "phong");
+    EXPECT_FALSE(recommend({none, few}, 0.01).at(0).row);
 }
 
 TEST(CompareResults, RowsRoundTripThroughJson) {

@@ -103,8 +103,11 @@ std::vector<Recommendation> recommend(const std::vector<Row>& rows, double targe
             index[r.scene] = out.size();
             out.push_back({r.scene, std::nullopt});
         }
-        // A picture with NaN or Inf in it is broken, however small its error elsewhere.
-        if (!(r.error.rmse <= target) || r.error.nonfinite > 0) continue;
+        // A picture with NaN or Inf in it is broken, however small its error elsewhere. So is one that
+        // covers the reference's pixels in fewer places than it misses them or adds others: its RMSE,
+        // over the few pixels both cover, says nothing (a variant that discards every pixel compared
+        // none, at RMSE 0, and was recommended; so was a camera inside the object).
+        if (!(r.error.rmse <= target) || r.error.nonfinite > 0 || r.error.compared <= r.error.coverage_mismatch) continue;
         std::optional<Row>& best = out[index[r.scene]].row;
         const auto cost = [](const Row& x) { return x.vertex_invocations + x.fragment_invocations; };
         if (!best || r.wall_ms < best->wall_ms || (r.wall_ms == best->wall_ms && cost(r) < cost(*best))) best = r;

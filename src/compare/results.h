@@ -20,7 +20,8 @@ nlohmann::json stability_json(const StabilitySeries& s);
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows);
 
 // Per scene, the cheapest row (by wall time, then by vertex + fragment invocations) whose RMSE is at
-// most `target`; nothing for a scene where no row meets it.
+// most `target`, with no non-finite pixel, and more pixels compared than covered by one image only;
+// nothing for a scene where no row meets it.
 struct Recommendation {
     std::string scene;
     std::optional<Row> row;
