@@ -10,6 +10,11 @@ function(bad_input name text)
   set_tests_properties(cli.bad.${name} PROPERTIES FIXTURES_REQUIRED hostile_files TIMEOUT 30)
 endfunction()
 
+# The PNG written over the scene (a copy the fixture makes, so that a regression loses nothing).
+cli_test(bad.output_is_the_scene 2 "--output ${HOSTILE}/scene_copy.json: is the scene being rendered"
+         render --size 16x16 ${HOSTILE}/scene_copy.json --output ${HOSTILE}/scene_copy.json)
+set_tests_properties(cli.bad.output_is_the_scene PROPERTIES FIXTURES_REQUIRED hostile_files)
+
 # Scenes
 bad_input(scene_wrong_type "wrong_type.json: objects[0].mesh.segments: must be an integer" ${SCENES}/wrong_type.json)
 bad_input(scene_nan_number "nan_number.json:1:41: parse error" ${SCENES}/nan_number.json)

@@ -4,6 +4,8 @@ set -eu
 dir=$1
 mkdir -p "$dir"
 : > "$dir/empty.obj"
+# a scene to be rendered onto itself
+printf '{}\n' > "$dir/scene_copy.json"
 # 1 GiB of one "line" (a sparse file: instant to make, no disk used)
 rm -f "$dir/huge_one_line.obj"; truncate -s 1G "$dir/huge_one_line.obj"
 # 100 KiB on one line, under the size bound but over the line bound

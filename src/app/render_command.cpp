@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <regex>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +65,10 @@ int run_render(const RenderArgs& a) {
     };
     RenderOptions options;
     parse_size(a.size, options.width, options.height);
+    // Writing the PNG over the scene it was rendered from would lose the scene without a word.
+    std::error_code ec;
+    if (!a.scene.empty() && std::filesystem::equivalent(a.scene, a.output, ec))
+        throw InputError("--output " + a.output + ": is the scene being rendered (" + a.scene + ")");
     // Vulkan starts on a thread of its own (the loader, every installed driver, LLVM: most of a cold
     // start) while this one reads and meshes the scene. A bad scene is still reported as such, after
     // the context is closed again, whatever the context made of its own start.
