@@ -48,4 +48,10 @@ mkdir -p "$out/no-rows"; echo '{"rows": []}' >"$out/no-rows/results.json"
 nan_row=$(grep "^highlight,nan_left_half,8," "$out/nan/results.csv")
 [ "$(echo "$nan_row" | awk -F, '{print ($NF > 100)}')" = 1 ] || fail "NaN pixels not counted: $nan_row"
 grep -q "highlight        none of the swept configurations meets the target" "$out.log" || { cat "$out.log"; fail "a variant with NaN was recommended"; }
+# A variant is named by its file, and the report escapes the name wherever it shows it (an image's
+# caption once held it raw, so a file named like a tag became one).
+mkdir -p "$out/html"; cp "$variant" "$out/html/<i>odd.frag"
+"$shadelab" compare "$scene" --shading "" --variant "$out/html/<i>odd.frag" --tessellations 8 --size 32x32 --frames 1 \
+  --sweep-light 0 --quiet --out "$out/html/run" >"$out.log" 2>&1 || { cat "$out.log"; fail "sweep of an odd name"; }
+grep -q "&lt;i&gt;odd t8" "$out/html/run/report.html" && ! grep -q "<i>odd" "$out/html/run/report.html" || fail "a variant's name unescaped in the report"
 echo ok

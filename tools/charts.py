@@ -173,7 +173,7 @@ COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "gpu_ms",
 
 def strip(out, r):
     cells = "".join(
-        f"<figure><img src='{embed(os.path.join(out, r[key]))}'><figcaption>{cap}</figcaption></figure>"
+        f"<figure><img src='{embed(os.path.join(out, r[key]))}'><figcaption>{html.escape(cap)}</figcaption></figure>"
         for key, cap in (("reference_image", "reference"), ("image", f"{r['shading']} t{r['tessellation']}"), ("heat_image", "heat map")))
     return f"<div class='strip'><h4>{html.escape(r['scene'])}: {html.escape(r['shading'])} at tessellation {r['tessellation']}, RMSE {r['rmse']:.4g}, peak error {r['peak_err']:.3g}</h4>{cells}</div>"
 
