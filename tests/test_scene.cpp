@@ -275,6 +275,10 @@ TEST(SceneJsonErrors, Camera) {
     EXPECT_EQ(error_of(R"({"camera": {"near": 0}})"), "scene.json: camera.near: must be > 0");
     EXPECT_EQ(error_of(R"({"camera": {"near": 10, "far": 10}})"), "scene.json: camera.far: must be greater than near (10)");
     EXPECT_EQ(error_of(R"({"camera": {"near": 200}})"), "scene.json: camera.far: must be greater than near (200)");
+    // A range the depth buffer cannot hold: every depth rounded to the clear value, and nothing showed.
+    EXPECT_EQ(error_of(R"({"camera": {"near": 1e-7, "far": 100}})"),
+              "scene.json: camera.far: must be at most 1e6 times near (1e-07): the depth buffer cannot tell depths apart over more");
+    EXPECT_NO_THROW(parse_scene(R"({"camera": {"near": 1e-4, "far": 100}})", "scene.json", "."));
     EXPECT_EQ(error_of(R"({"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}})"),
               "scene.json: camera.target: must be at least 1e-6 away from eye");
     EXPECT_EQ(error_of(R"({"camera": {"eye": [0, 5, 0]}})"),

@@ -27,6 +27,9 @@ constexpr double kMaxMagnitude = 1e6;
 // A smaller scale or eye-target distance is a typo, not a model, and far smaller ones underflow to zero
 // in float and make singular matrices.
 constexpr double kMinLength = 1e-6;
+// The most far / near may be: a float depth buffer keeps every depth within `far` at least 16 of its
+// steps below 1.
+constexpr double kMaxDepthRange = 1e6;
 // Tessellation caps, so that a hostile file cannot make the mesh builder allocate gigabytes.
 constexpr int kMaxSegments = 4096;            // per direction, for sphere and torus
 constexpr int kMaxIcoSubdivisions = 8;        // 20 * 4^8 = 1.3M triangles
@@ -127,6 +130,10 @@ struct Reader {
         if (!(c.fov_y > 0 && c.fov_y < 180)) fail(child(path, "fov_y"), "must be > 0 and < 180");
         if (!(c.near > 0)) fail(child(path, "near"), "must be > 0");
         if (!(c.far > c.near)) fail(child(path, "far"), "must be greater than near (" + num(c.near) + ")");
+        // Depth is 1 - near/z + near/far in a 32-bit float buffer, whose steps below 1 are 6e-8: with
+        // near 1e-7 and far 100 every depth rounded to 1, the clear value, and the sphere vanished.
+        if (c.far > kMaxDepthRange * c.near)
+            fail(child(path, "far"), "must be at most 1e6 times near (" + num(c.near) + "): the depth buffer cannot tell depths apart over more");
         const glm::dvec3 view = c.target - c.eye;
         if (glm::length(view) < kMinLength) fail(child(path, "target"), "must be at least 1e-6 away from eye");
         if (c.up == glm::dvec3(0)) fail(child(path, "up"), "must be non-zero");
