@@ -266,7 +266,11 @@ TEST(SceneJsonErrors, Ranges) {
               "scene.json: objects[0].scale[1]: must not be zero (magnitude at least 1e-6)");
     EXPECT_EQ(error_of(R"({"objects": [{"crease_angle": 181}]})"), "scene.json: objects[0].crease_angle: must be in [0, 180]");
     EXPECT_EQ(error_of(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
-              "scene.json: lights[0].direction: must be non-zero");
+              "scene.json: lights[0].direction: must not be zero (length at least 1e-6)");
+    // Squared in float by the shader's normalize, 1e-20 is 0: the light lit nothing but its ambient.
+    EXPECT_EQ(error_of(R"({"lights": [{"type": "directional", "direction": [1e-20, 0, 0]}]})"),
+              "scene.json: lights[0].direction: must not be zero (length at least 1e-6)");
+    EXPECT_NO_THROW(parse_scene(R"({"lights": [{"type": "directional", "direction": [1e-6, 0, 0]}]})", "scene.json", "."));
 }
 
 TEST(SceneJsonErrors, Camera) {

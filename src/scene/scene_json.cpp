@@ -158,7 +158,9 @@ struct Reader {
             l.type = LightType::Directional;
             check_keys(j, path, {"type", "direction", "ambient", "diffuse", "specular"}, "a directional light");
             opt_vec3(j, path, "direction", l.direction);
-            if (l.direction == glm::dvec3(0)) fail(child(path, "direction"), "must be non-zero");
+            // The shader normalises it in float, where a length of 1e-20 squares to 0: such a light
+            // lit nothing but its ambient term, as a typo's would.
+            if (!(glm::length(l.direction) >= kMinLength)) fail(child(path, "direction"), "must not be zero (length at least 1e-6)");
         } else {
             fail(child(path, "type"), "unknown light type " + quote_text(type) + " (point, directional)");
         }
