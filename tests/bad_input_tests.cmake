@@ -32,6 +32,8 @@ bad_input(obj_short_face "two_vertex_face.obj:5: face needs at least 3 vertices,
 bad_input(obj_nan "nan_coord.obj:2: vertex coordinate 'nan' is not finite" ${DATA}/nan_coord.obj)
 bad_input(obj_word "word_coord.obj:2:" ${DATA}/word_coord.obj)
 bad_input(obj_hex "hex_coord.obj:3: vertex coordinate '0x1p1' is not a number" ${DATA}/hex_coord.obj)
+bad_input(obj_too_small "tiny_mesh.obj: its bounding sphere's radius is 7.07107e-21, outside 1e-6 to 1e6" ${DATA}/tiny_mesh.obj)
+bad_input(obj_too_large "huge_mesh.obj: its bounding sphere's radius is 7.07107e+19, outside 1e-6 to 1e6" ${DATA}/huge_mesh.obj)
 bad_input(obj_no_faces "no_faces.obj: no triangles" ${DATA}/no_faces.obj)
 bad_input(obj_empty "empty.obj: no triangles" ${HOSTILE}/empty.obj)
 bad_input(obj_binary "binary.obj:" ${HOSTILE}/binary.obj)

@@ -8,7 +8,9 @@
 #include "mesh/obj.h"
 #include "mesh/optimize.h"
 #include "mesh/primitives.h"
+#include "scene/json_text.h"
 #include "scene/scene_json.h"
+#include "util/error.h"
 
 namespace shadelab {
 namespace {
@@ -94,6 +96,12 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
     double radius = 0;
     for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - center));
     if (radius <= 0) radius = 1;
+    // The framed scene keeps to the scene reader's bounds on lengths (1e-6 to 1e6): the camera and light
+    // sit a few radii out, and the shader's float lengths of a mesh 1e-20 across underflowed to 0 (ambient
+    // light only, or black), of one 1e20 across overflowed.
+    if (!(radius >= 1e-6 && radius <= 1e6))
+        throw InputError(obj.string() + ": its bounding sphere's radius is " + num(radius) +
+                         ", outside 1e-6 to 1e6, so it cannot be framed alone: give it a scale in a scene file");
 
     Camera& cam = prepared.scene.camera;
     const double distance = radius / std::sin(glm::radians(cam.fov_y) / 2.0) * 1.05;
