@@ -9,6 +9,7 @@
 
 #include "mesh/normals.h"
 #include "mesh/primitives.h"
+#include "render/prepare.h"
 #include "util/error.h"
 
 namespace shadelab {
@@ -295,6 +296,27 @@ TEST(Primitives, OutOfRangeParametersThrowInputError) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("segments"), std::string::npos) << e.what();
     }
+}
+
+// A scene's meshes are held to a limit in all, checked as they are built: three default spheres (2017
+// vertices each) under a limit of 5000 stop at the third, named with the scene's file. (The limit is
+// kMaxMeshVertices; a file of 300,000 empty objects once grew to 13 GB.)
+TEST(PreparedScene, MeshesInAllAreHeldToTheVertexLimit) {
+    Scene scene;
+    scene.objects.resize(3);
+    for (Object& o : scene.objects) o.mesh.segments = 64, o.mesh.rings = 32;  // the scene reader's default sphere
+    PrepareOptions options;
+    options.source = "many.json";
+    options.max_vertices = 5000;
+    try {
+        prepare_scene(scene, options);
+        ADD_FAILURE() << "prepared";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "many.json: objects[2]: the scene's meshes pass 5000 vertices in all here (a scene may hold as many as one mesh may)");
+    }
+    options.max_vertices = 3 * 2017;
+    EXPECT_EQ(prepare_scene(scene, options).objects.size(), 3u);
+    EXPECT_EQ(PrepareOptions{}.max_vertices, kMaxMeshVertices);
 }
 
 } // namespace

@@ -84,7 +84,10 @@ int run_render(const RenderArgs& a) {
         // "tessellation": "auto" depends on the variant and the image size, known only now.
         bool any_auto = false;
         for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
-        if (any_auto) scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)));
+        PrepareOptions prepare;
+        prepare.source = a.scene;
+        if (any_auto)
+            scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)), prepare);
         for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
     } catch (...) {
         try {

@@ -54,9 +54,18 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     PreparedScene out;
     out.scene = scene;
+    double vertices = 0;
     for (const Object& o : scene.objects) {
         PreparedObject p;
         p.mesh = build_mesh(o.mesh);
+        // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, checked
+        // as it grows: a 4 MB file of 300,000 default spheres asked for 600M vertices and was killed at
+        // 13 GB, still growing.
+        vertices += double(p.mesh.positions.size());
+        if (vertices > options.max_vertices)
+            throw InputError((options.source.empty() ? "" : options.source + ": ") + "objects[" + std::to_string(out.objects.size()) +
+                             "]: the scene's meshes pass " + std::to_string(static_cast<long long>(options.max_vertices)) +
+                             " vertices in all here (a scene may hold as many as one mesh may)");
         // A file without normals gets the default averaging; otherwise the scene's choice.
         if (o.normals != NormalMode::Mesh)
             compute_vertex_normals(p.mesh, o.normals, o.crease_angle);
@@ -122,7 +131,9 @@ bool is_obj_path(const std::filesystem::path& path) {
 PreparedScene load_prepared(const std::string& path) {
     if (path.empty()) return prepare_scene(default_scene());
     if (is_obj_path(path)) return prepare_obj(path);
-    return prepare_scene(load_scene(path));
+    PrepareOptions options;
+    options.source = path;
+    return prepare_scene(load_scene(path), options);
 }
 
 } // namespace shadelab

@@ -2,11 +2,13 @@
 // normals, and the model, normal, view and projection matrices, all computed once in double precision.
 #pragma once
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "mesh/mesh.h"
+#include "mesh/primitives.h"
 #include "scene/scene.h"
 
 namespace shadelab {
@@ -26,9 +28,12 @@ struct PreparedScene {
 
 struct PrepareOptions {
     bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
+    std::string source;           // the scene's file, for the message of a scene past the vertex limit
+    double max_vertices = kMaxMeshVertices;  // in all the scene's meshes (a test lowers it)
 };
 
-// Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file.
+// Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file,
+// and ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all.
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = {});
 
 // M = T * Rz * Ry * Rx * S, rotations in degrees.
