@@ -33,6 +33,16 @@ ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 "$shadelab" compare "$scene" --shading gouraud,phong --tessellations 8,16 --size 32x32 --frames 1 --sweep-light 0 --quiet --shard 1/2 --out "$out/s1-32" --no-charts >/dev/null || fail "shard 1 at 32x32"
 "$shadelab" compare --merge "$out/s0" "$out/s1-32" --out "$out/mixed" --no-charts >"$out.log" 2>&1
 [ $? = 2 ] && grep -q "its width is 32, but" "$out.log" || { cat "$out.log"; fail "shards of two sweeps merged"; }
+# A merge of part of a sweep, of shards of sweeps with other variants, or with options that choose a
+# sweep, once gave an incomplete or mixed report and exit 0.
+"$shadelab" compare --merge "$out/s0" --out "$out/half" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "shard 1/2 is missing (1 of 2 given)" "$out.log" || { cat "$out.log"; fail "half a sweep merged"; }
+"$shadelab" compare "$scene" --shading gouraud --variant "$variant" --tessellations 8,16 --size 64x64 --frames 1 --sweep-light 6 --quiet \
+  --shard 1/2 --out "$out/s1-gouraud" --no-charts >/dev/null || fail "shard 1 of gouraud alone"
+"$shadelab" compare --merge "$out/s0" "$out/s1-gouraud" --out "$out/other-variants" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "its variants is" "$out.log" || { cat "$out.log"; fail "shards of other variants merged"; }
+"$shadelab" compare --merge "$out/s0" "$out/s1" --shard 0/2 --out "$out/with-shard" --no-charts >"$out.log" 2>&1
+[ $? = 2 ] && grep -q "^shadelab: --merge joins the shards' results as they are" "$out.log" || { cat "$out.log"; fail "--merge with --shard"; }
 mkdir -p "$out/not-results"; echo '{}' >"$out/not-results/results.json"
 "$shadelab" compare --merge "$out/not-results" --out "$out/not-merged" --no-charts >"$out.log" 2>&1
 [ $? = 2 ] && grep -q "not the results.json of shadelab compare" "$out.log" || { cat "$out.log"; fail "a results.json without rows merged"; }

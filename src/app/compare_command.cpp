@@ -144,7 +144,27 @@ void print_recommendation(const std::vector<Recommendation>& recs, double target
 
 std::string image_name(const std::string& scene, const std::string& what) { return "images/" + scene + "-" + what + ".png"; }
 
+// The shard a results.json came from, "i/n": false for a file without one (a merged one says "merged
+// from N"; a hand-made one may say nothing).
+bool shard_of(const nlohmann::json& doc, int& index, int& count) {
+    if (!doc.contains("shard") || !doc["shard"].is_string()) return false;
+    try {
+        parse_shard(doc["shard"].get<std::string>(), index, count);
+    } catch (const InputError&) {
+        return false;
+    }
+    return true;
+}
+
 int run_merge(const CompareArgs& a) {
+    // A merge joins finished shards; what would choose a sweep has no say in it, so it is refused
+    // rather than ignored.
+    const CompareArgs defaults;
+    if (!a.scenes.empty() || !a.shard.empty() || !a.variants.empty() || a.shading != defaults.shading ||
+        a.tessellations != defaults.tessellations || a.size != defaults.size || a.frames != defaults.frames ||
+        a.sweep_light != defaults.sweep_light || !a.device.empty())
+        throw InputError("--merge joins the shards' results as they are: scenes, --shard, --shading, --variant, --tessellations, "
+                         "--size, --frames, --sweep-light and --device belong to the runs that made them");
     const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<Row> rows;
@@ -153,6 +173,9 @@ int run_merge(const CompareArgs& a) {
     // sweeps, would otherwise be joined into one report without a word.
     std::map<std::tuple<std::string, std::string, int>, std::string> source;
     std::string first_file;
+    struct Shard { int index, count; std::string file; };
+    std::vector<Shard> shards;
+    bool every_shard_known = true;
     for (const std::string& dir : a.merge) {
         const std::filesystem::path file = std::filesystem::path(dir) / "results.json";
         std::ifstream in(file);
@@ -174,10 +197,16 @@ int run_merge(const CompareArgs& a) {
             doc = shard;
             first_file = file.string();
         }
-        for (const char* key : {"width", "height", "tessellations"})
+        for (const char* key : {"width", "height", "tessellations", "scenes", "variants"})
             if (shard.value(key, nlohmann::json()) != doc.value(key, nlohmann::json()))
                 throw InputError(file.string() + ": its " + key + " is " + shard.value(key, nlohmann::json()).dump() + ", but " +
                                  first_file + "'s is " + doc.value(key, nlohmann::json()).dump() + ": shards must come from one sweep");
+        int index = 0, count = 0;
+        if (shard_of(shard, index, count)) {
+            shards.push_back({index, count, file.string()});
+        } else {
+            every_shard_known = false;
+        }
         if (shard.contains("stability") && !shard["stability"].empty()) doc["stability"] = shard["stability"];
         if (shard.contains("references")) doc["references"].merge_patch(shard["references"]);
         for (size_t i = 0; i < shard["rows"].size(); ++i) {
@@ -194,6 +223,25 @@ int run_merge(const CompareArgs& a) {
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
                                   std::filesystem::copy_options::update_existing | std::filesystem::copy_options::recursive);
+    }
+    // Shards of one sweep, every one of them: a missing shard left its configurations out of the
+    // report (and could change its recommendation) without a word.
+    if (every_shard_known && !shards.empty()) {
+        const int count = shards.front().count;
+        std::vector<std::string> file_of(static_cast<size_t>(count));
+        for (const Shard& sh : shards) {
+            if (sh.count != count)
+                throw InputError(sh.file + ": shard " + std::to_string(sh.index) + "/" + std::to_string(sh.count) + ", but " +
+                                 shards.front().file + "'s is of " + std::to_string(count) + ": shards must come from one sweep");
+            if (!file_of[size_t(sh.index)].empty())
+                throw InputError(sh.file + ": shard " + std::to_string(sh.index) + "/" + std::to_string(count) + " is also " +
+                                 file_of[size_t(sh.index)] + " (a shard named twice?)");
+            file_of[size_t(sh.index)] = sh.file;
+        }
+        for (int i = 0; i < count; ++i)
+            if (file_of[size_t(i)].empty())
+                throw InputError("--merge: shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing (" +
+                                 std::to_string(shards.size()) + " of " + std::to_string(count) + " given): merge every shard of the sweep");
     }
     const auto recs = recommend(rows, a.target_error);
     doc["rows"] = all_rows;
@@ -322,11 +370,17 @@ int run_compare(const CompareArgs& a) {
     }
 
     const auto recs = recommend(rows, a.target_error);
+    // What the sweep was, for --merge to hold its shards to: each scene's source and each variant's name.
+    nlohmann::json scene_names = nlohmann::json::array(), variant_names = nlohmann::json::array();
+    for (const SweepScene& scene : scenes) scene_names.push_back(scene.source);
+    for (const Variant& v : variants) variant_names.push_back(v.name);
     nlohmann::json doc = {{"device", device},
                           {"width", settings.width},
                           {"height", settings.height},
                           {"frames", settings.frames},
                           {"tessellations", levels},
+                          {"scenes", scene_names},
+                          {"variants", variant_names},
                           {"shard", std::to_string(shard) + "/" + std::to_string(shards)},
                           {"references", references},
                           {"rows", row_docs},
