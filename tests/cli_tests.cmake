@@ -69,6 +69,8 @@ cli_test(bench_missing_bunny 2 "no_such_bunny.obj: cannot read file (install glm
          bench --groups bake-off --bunny ${SCENES}/no_such_bunny.obj --out ${OUT}/bench-bad)
 cli_test(bench_unknown_group 2 "--groups teapot: unknown group" bench --groups teapot --out ${OUT}/bench-bad)
 cli_test(bench_no_group 2 "--groups: no group given" bench --groups , --out ${OUT}/bench-bad)
+cli_test(bench_group_twice 2 "--groups floor: named twice" bench --groups floor,pixels,floor --out ${OUT}/bench-bad)
+cli_test(bench_shading_twice 2 "--shading flat: named twice" bench --groups floor --shading flat,phong,flat --out ${OUT}/bench-bad)
 # tools/cold_start.py: one run of each, the three medians printed; never a speed.
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli

@@ -1,5 +1,7 @@
 #include "app/bench_command.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -98,12 +100,17 @@ int run_bench_command(const BenchArgs& a) {
     BenchPlan plan;
     plan.bunny = a.bunny;
     plan.groups = split_commas(a.groups);
+    // A list that names an item twice would measure it twice and report both, as compare refuses it.
+    for (size_t i = 0; i < plan.groups.size(); ++i)
+        if (std::find(plan.groups.begin(), plan.groups.begin() + std::ptrdiff_t(i), plan.groups[i]) != plan.groups.begin() + std::ptrdiff_t(i))
+            throw InputError("--groups " + plan.groups[i] + ": named twice");
     plan.max_triangles = a.max_triangles;
     plan.max_side = uint32_t(a.max_size);
     plan.shadings.clear();
     for (const std::string& name : split_commas(a.shading)) {
         Shading s;
         if (!parse_shading(name, s)) throw InputError("--shading " + name + ": unknown shading (flat, gouraud, phong, blinn-phong)");
+        if (std::find(plan.shadings.begin(), plan.shadings.end(), s) != plan.shadings.end()) throw InputError("--shading " + name + ": named twice");
         plan.shadings.push_back(s);
     }
     if (plan.shadings.empty()) throw InputError("--shading: no variant given");
