@@ -311,6 +311,16 @@ TEST(Obj, CoordinatesAreDecimalNumbers) {
         for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(mesh.positions[i][k], expected[i][k]) << "vertex " << i << ", coordinate " << k;
 }
 
+// A UTF-8 byte order mark once hid the first vertex from both readers: "vertex index out of range".
+TEST(Obj, ByteOrderMarkIsSkipped) {
+    const Mesh mesh = parse_obj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
+    ASSERT_EQ(mesh.triangle_count(), 1u);
+    EXPECT_EQ(mesh.positions[0], glm::vec3(0, 0, 0));
+    EXPECT_EQ(mesh.positions[1], glm::vec3(1, 0, 0));
+    // Line numbers still count from the first line, the mark's.
+    EXPECT_EQ(parse_error("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nf 1 2 3\n"), "t.obj:3: vertex index out of range in '3' (the file has 2 vertices)");
+}
+
 TEST(Obj, MissingFileOrDirectoryIsAnError) {
     const fs::path missing = data("no_such_file.obj");
     const std::string message = load_error(missing);

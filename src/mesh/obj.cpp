@@ -187,7 +187,7 @@ std::string written_corner(const FaceLine& face, size_t k) {
 
 // The file's faces in order, each with its line and corners; rejects short faces and non-finite
 // or malformed coordinates. Statements are recognised exactly as tinyobjloader recognises them.
-std::vector<FaceLine> scan(const std::string& name, const std::string& text) {
+std::vector<FaceLine> scan(const std::string& name, std::string_view text) {
     std::vector<FaceLine> faces;
     for_each_line(text, [&](size_t number, std::string_view line) {
         if (line.size() > kMaxLineBytes) fail(at_line(name, number), "line longer than 64 KiB: not an OBJ file?");
@@ -212,7 +212,7 @@ std::vector<FaceLine> scan(const std::string& name, const std::string& text) {
 
 // Reads a string in place, so that tinyobjloader's stream is not a second copy of a large file.
 struct StringReader : std::streambuf {
-    explicit StringReader(const std::string& text) {
+    explicit StringReader(std::string_view text) {
         char* data = const_cast<char*>(text.data());  // streambuf wants char*, but a get area is only read
         setg(data, data, data + text.size());
     }
@@ -241,7 +241,7 @@ struct Collected {
     bool matches = true;  // every face has the corners its line has
 };
 
-Collected collect(const std::string& text, const std::vector<FaceLine>& faces, const std::string& name) {
+Collected collect(std::string_view text, const std::vector<FaceLine>& faces, const std::string& name) {
     Collected c;
     c.faces = &faces;
     tinyobj::callback_t cb;
@@ -343,9 +343,13 @@ Mesh load_obj(const fs::path& path) {
 
 Mesh parse_obj(const std::string& text, const std::string& name) {
     if (text.size() > size_t(kMaxFileBytes)) fail(name, "too large: at most 512 MiB");
-    const std::vector<FaceLine> face_lines = scan(name, text);
+    // A UTF-8 byte order mark (Windows tools write one) is no part of the first statement: left in, it
+    // hid the first vertex from both readers, and the faces then pointed past the last.
+    std::string_view body = text;
+    if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);
+    const std::vector<FaceLine> face_lines = scan(name, body);
 
-    const Collected c = collect(text, face_lines, name);
+    const Collected c = collect(body, face_lines, name);
     for (float x : c.positions) {
         if (!std::isfinite(x)) fail(name, "a vertex coordinate is not finite");
     }
