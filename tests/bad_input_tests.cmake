@@ -24,7 +24,7 @@ bad_input(scene_negative_segments "negative_segments.json: objects[0].mesh.segme
 bad_input(scene_zero_scale "zero_scale.json: objects[0].scale[1]: must not be zero" ${SCENES}/zero_scale.json)
 bad_input(scene_huge_segments "huge_segments.json: objects[0].mesh.segments: too large: at most 4096" ${SCENES}/huge_segments.json)
 bad_input(scene_is_directory "scenes: cannot read file" ${SCENES})
-bad_input(scene_obj_is_directory "is a directory" ${SCENES}/obj_is_directory.json)
+bad_input(scene_obj_is_directory "obj_is_directory.json: objects[0].mesh.file: ${SCENES}/.: is a directory, not an OBJ file" ${SCENES}/obj_is_directory.json)
 # OBJ files
 bad_input(obj_index_out_of_range "bad_index.obj:6: vertex index out of range" ${DATA}/bad_index.obj)
 bad_input(obj_negative_index "negative_overflow_index.obj:4: vertex index out of range" ${DATA}/negative_overflow_index.obj)

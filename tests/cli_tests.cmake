@@ -17,7 +17,7 @@ cli_test(bad_shininess 2 "bad_shininess.json: objects[0].material.shininess: mus
 cli_test(truncated_json 2 "truncated.json:2:1: parse error" render ${SCENES}/truncated.json)
 cli_test(unknown_key 2 "unknown_key.json: camera.fovy: unknown key" render ${SCENES}/unknown_key.json)
 cli_test(missing_scene 2 "no_such_scene.json: cannot read file" render ${SCENES}/no_such_scene.json)
-cli_test(missing_obj 2 "no_such_model.obj" render ${SCENES}/missing_obj.json)
+cli_test(missing_obj 2 "missing_obj.json: objects[0].mesh.file: ${SCENES}/no_such_model.obj: no such file" render ${SCENES}/missing_obj.json)
 cli_test(unknown_shading 2 "--shading toon: unknown shading" render --shading toon)
 cli_test(zero_size 2 "--size 0x0" render --size 0x0)
 cli_test(bad_size 2 "--size big" render --size big)

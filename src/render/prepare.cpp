@@ -57,7 +57,13 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     double vertices = 0;
     for (const Object& o : scene.objects) {
         PreparedObject p;
-        p.mesh = build_mesh(o.mesh);
+        try {
+            p.mesh = build_mesh(o.mesh);
+        } catch (const InputError& e) {
+            // An OBJ's own message names the OBJ; the scene that asked for it, and where, come first.
+            if (options.source.empty() || o.mesh.primitive != Primitive::File) throw;
+            throw InputError(options.source + ": objects[" + std::to_string(out.objects.size()) + "].mesh.file: " + e.what());
+        }
         // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, checked
         // as it grows: a 4 MB file of 300,000 default spheres asked for 600M vertices and was killed at
         // 13 GB, still growing.
