@@ -114,7 +114,7 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
     // The framed scene keeps to the scene reader's bounds on lengths (1e-6 to 1e6): the camera and light
     // sit a few radii out, and the shader's float lengths of a mesh 1e-20 across underflowed to 0 (ambient
     // light only, or black), of one 1e20 across overflowed.
-    if (!(radius >= 1e-6 && radius <= 1e6))
+    if (!(radius >= kMinLength && radius <= kMaxMagnitude))
         throw InputError(obj.string() + ": its bounding sphere's radius is " + num(radius) +
                          ", outside 1e-6 to 1e6, so it cannot be framed alone: give it a scale in a scene file");
 

@@ -21,12 +21,6 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-// Scene numbers reach the GPU as floats and get multiplied together (scale, translation, view,
-// projection); keeping every input within +-1e6 keeps those products far from float overflow.
-constexpr double kMaxMagnitude = 1e6;
-// A smaller scale or eye-target distance is a typo, not a model, and far smaller ones underflow to zero
-// in float and make singular matrices.
-constexpr double kMinLength = 1e-6;
 // The most far / near may be: a float depth buffer keeps every depth within `far` at least 16 of its
 // steps below 1.
 constexpr double kMaxDepthRange = 1e6;

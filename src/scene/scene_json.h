@@ -7,6 +7,13 @@
 
 namespace shadelab {
 
+// Scene numbers reach the GPU as floats and get multiplied together (scale, translation, view,
+// projection); keeping every input within +-1e6 keeps those products far from float overflow.
+inline constexpr double kMaxMagnitude = 1e6;
+// A smaller scale or eye-target distance is a typo, not a model, and far smaller ones underflow to zero
+// in float and make singular matrices. (An OBJ framed alone is held to both: render/prepare.cpp.)
+inline constexpr double kMinLength = 1e-6;
+
 // Parses a scene. `name` is the file name used in error messages; relative mesh paths resolve against
 // `base_dir`. Throws InputError("NAME: json.path: what is wrong") for any malformed or out-of-range input,
 // and InputError("NAME:LINE:COL: parse error: ...") for JSON that does not parse.
