@@ -99,11 +99,12 @@ void draw_charts(const std::filesystem::path& out) {
 int run_bench_command(const BenchArgs& a) {
     BenchPlan plan;
     plan.bunny = a.bunny;
-    plan.groups = split_commas(a.groups);
     // A list that names an item twice would measure it twice and report both, as compare refuses it.
-    for (size_t i = 0; i < plan.groups.size(); ++i)
-        if (std::find(plan.groups.begin(), plan.groups.begin() + std::ptrdiff_t(i), plan.groups[i]) != plan.groups.begin() + std::ptrdiff_t(i))
-            throw InputError("--groups " + plan.groups[i] + ": named twice");
+    plan.groups.clear();
+    for (const std::string& group : split_commas(a.groups)) {
+        if (std::find(plan.groups.begin(), plan.groups.end(), group) != plan.groups.end()) throw InputError("--groups " + group + ": named twice");
+        plan.groups.push_back(group);
+    }
     plan.max_triangles = a.max_triangles;
     plan.max_side = uint32_t(a.max_size);
     plan.shadings.clear();
