@@ -46,7 +46,8 @@ add_library(shadelab_input STATIC
   src/scene/scene_json.cpp
   src/mesh/primitives.cpp
   src/mesh/normals.cpp
-  src/mesh/obj.cpp)
+  src/mesh/obj.cpp
+  src/mesh/lod.cpp)
 target_include_directories(shadelab_input PUBLIC src)
 target_compile_definitions(shadelab_input PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
@@ -68,6 +69,7 @@ add_library(shadelab_core STATIC
   src/mesh/back_faces.cpp
   src/render/renderer.cpp
   src/render/auto_tessellation.cpp
+  src/render/auto_detail.cpp
   src/app/render_command.cpp
   src/compare/reference.cpp
   src/compare/scenes.cpp

@@ -31,6 +31,7 @@ add_executable(shadelab_unit_tests
   test_flat_mesh.cpp
   test_back_faces.cpp
   test_optimize.cpp
+  test_lod.cpp
   test_bench.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
@@ -39,7 +40,7 @@ target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_mai
 gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
-add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_bench_gpu.cpp
+add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_detail.cpp test_bench_gpu.cpp
   test_device_limits.cpp oracle_check.cpp gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each

@@ -125,6 +125,20 @@ TEST(SceneWrite, AutoTessellationStaysAuto) {
     EXPECT_EQ(back.objects[0].mesh.primitive, Primitive::Torus);
 }
 
+TEST(SceneWrite, LevelOfDetailStaysAsGiven) {
+    const Scene s = parse_scene(R"({"objects": [{"mesh": {"file": "/m/a.obj", "detail": "auto", "max_error_px": 1.5}},
+                                                {"mesh": {"file": "/m/b.obj", "detail": 0.125}}, {"mesh": {"file": "/m/c.obj"}}]})",
+                                "lod.json", "/");
+    const Scene back = parse_scene(scene_to_json(s), "saved.json", "/");
+    ASSERT_EQ(back.objects.size(), 3u);
+    EXPECT_TRUE(back.objects[0].mesh.auto_detail);
+    EXPECT_EQ(back.objects[0].mesh.max_error_px, 1.5);
+    EXPECT_FALSE(back.objects[1].mesh.auto_detail);
+    EXPECT_EQ(back.objects[1].mesh.detail, 0.125);
+    EXPECT_EQ(back.objects[2].mesh.detail, 1.0);
+    EXPECT_EQ(scene_to_json(s).find("\"detail\": 1"), std::string::npos);  // the default is not written
+}
+
 TEST(SceneWrite, RelativeObjPathsBecomeAbsolute) {
     Scene s;
     Object o;

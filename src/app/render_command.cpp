@@ -46,6 +46,25 @@ void parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
 
 namespace {
 
+// Each mesh from a file's level of detail, for --stats: which level, its triangles and its error.
+nlohmann::json detail_json(const PreparedScene& scene) {
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshSpec& spec = scene.scene.objects[i].mesh;
+        if (spec.primitive != Primitive::File) continue;
+        const DetailChoice& d = scene.objects[i].detail;
+        out.push_back({{"object", i},
+                       {"auto", spec.auto_detail},
+                       {"share", d.share},
+                       {"triangles", scene.objects[i].mesh.triangle_count()},
+                       {"authored_triangles", d.authored_triangles},
+                       {"error", d.error},
+                       {"error_px", d.error_px},
+                       {"sloppy", d.sloppy}});
+    }
+    return out;
+}
+
 bool validation_from_env() {
     const char* v = std::getenv("SHADELAB_VALIDATION");
     return v && std::string(v) != "0" && std::string(v) != "";
@@ -76,16 +95,18 @@ int run_render(const RenderArgs& a) {
         std::async(std::launch::async, [&a] { return create_context({a.device, validation_from_env(), {}, {}}); });
     PreparedScene scene;
     size_t triangles = 0;
+    PrepareOptions prepare;
+    prepare.view_height = int(options.height);  // for "detail": "auto"
     try {
-        scene = load_prepared(a.scene);
+        scene = load_prepared(a.scene, prepare);
         options.shading = scene.scene.shading;
         if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
             throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
         // "tessellation": "auto" depends on the variant and the image size, known only now.
         bool any_auto = false;
         for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
-        PrepareOptions prepare;
         prepare.source = a.scene;
+        prepare.chains = chains_of(scene);  // meshes from files are read and simplified once
         if (any_auto)
             scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)), prepare);
         for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
@@ -97,6 +118,7 @@ int run_render(const RenderArgs& a) {
         }
         throw;
     }
+    const nlohmann::json detail = detail_json(scene);
     const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
     phase("scene_ms");
     nlohmann::json stats;
@@ -144,6 +166,7 @@ int run_render(const RenderArgs& a) {
                  {"vertex_invocations", times.vertex_invocations},
                  {"fragment_invocations", times.fragment_invocations},
                  {"nan_pixels", nan_pixels},
+                 {"detail", detail},
                  {"encoding", a.encoding},
                  {"output", a.output}};
     }

@@ -4,10 +4,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "mesh/bounds.h"
+#include "mesh/lod.h"
 #include "mesh/normals.h"
 #include "mesh/obj.h"
 #include "mesh/optimize.h"
 #include "mesh/primitives.h"
+#include "render/auto_detail.h"
 #include "scene/json_text.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -27,7 +30,50 @@ Mesh build_mesh(const MeshSpec& spec) {
     return {};
 }
 
+// A mesh from a file at the level of detail its spec asks for: the authored mesh from `chain` where one
+// is given (else read), the level from it where it has that share (else simplified here), and for
+// "auto" the level auto_detail_level picks from it (a chain made here where none is given).
+Mesh file_mesh(const Object& o, const Camera& camera, const PrepareOptions& options, std::shared_ptr<const LodChain> chain,
+               PreparedObject& p) {
+    const MeshSpec& spec = o.mesh;
+    Mesh authored = chain ? chain->levels.front().mesh : load_obj(spec.file);
+    p.detail.authored_triangles = authored.triangle_count();
+    const bool automatic = spec.auto_detail && options.view_height > 0;
+    if (!automatic && spec.detail >= 1.0) {
+        p.lod = std::move(chain);
+        return authored;
+    }
+    const BoundingSphere bounds = bounding_sphere(authored);
+    if (automatic && !chain) chain = std::make_shared<const LodChain>(build_lod_chain(authored));
+    LodLevel made;
+    const LodLevel* level = nullptr;
+    if (automatic) {
+        level = &chain->levels[auto_detail_level(*chain, bounds, o, camera, options.view_height, spec.max_error_px)];
+    } else {
+        if (chain)
+            for (const LodLevel& l : chain->levels)
+                if (l.share == spec.detail) level = &l;
+        if (!level) {
+            made = simplify_to(authored, spec.detail);
+            level = &made;
+        }
+    }
+    p.detail.share = level->share;
+    p.detail.error = level->error;
+    p.detail.sloppy = level->sloppy;
+    if (options.view_height > 0) p.detail.error_px = error_px(level->error, bounds, o, camera, options.view_height);
+    Mesh mesh = level == &made ? std::move(made.mesh) : level->mesh;
+    p.lod = std::move(chain);
+    return mesh;
+}
+
 } // namespace
+
+std::vector<std::shared_ptr<const LodChain>> chains_of(const PreparedScene& scene) {
+    std::vector<std::shared_ptr<const LodChain>> out;
+    for (const PreparedObject& o : scene.objects) out.push_back(o.lod);
+    return out;
+}
 
 glm::dmat4 model_matrix(const Object& o) {
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), o.translate);
@@ -58,7 +104,11 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     for (const Object& o : scene.objects) {
         PreparedObject p;
         try {
-            p.mesh = build_mesh(o.mesh);
+            const size_t i = out.objects.size();
+            if (o.mesh.primitive == Primitive::File)
+                p.mesh = file_mesh(o, scene.camera, options, i < options.chains.size() ? options.chains[i] : nullptr, p);
+            else
+                p.mesh = build_mesh(o.mesh);
         } catch (const InputError& e) {
             // An OBJ's own message names the OBJ; the scene that asked for it, and where, come first.
             if (options.source.empty() || o.mesh.primitive != Primitive::File) throw;
@@ -134,10 +184,9 @@ bool is_obj_path(const std::filesystem::path& path) {
     return ext == ".obj";
 }
 
-PreparedScene load_prepared(const std::string& path) {
-    if (path.empty()) return prepare_scene(default_scene());
-    if (is_obj_path(path)) return prepare_obj(path);
-    PrepareOptions options;
+PreparedScene load_prepared(const std::string& path, PrepareOptions options) {
+    if (path.empty()) return prepare_scene(default_scene(), options);
+    if (is_obj_path(path)) return prepare_obj(path, options);
     options.source = path;
     return prepare_scene(load_scene(path), options);
 }

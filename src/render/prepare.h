@@ -2,16 +2,27 @@
 // normals, and the model, normal, view and projection matrices, all computed once in double precision.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "mesh/lod.h"
 #include "mesh/mesh.h"
 #include "mesh/primitives.h"
 #include "scene/scene.h"
 
 namespace shadelab {
+
+// Which level of detail (mesh/lod.h) a mesh from a file is drawn at.
+struct DetailChoice {
+    double share = 1;               // of the authored triangles; 1 is the mesh as authored
+    size_t authored_triangles = 0;
+    double error = 0;               // geometric error, object units (0 as authored)
+    double error_px = 0;            // projected for PrepareOptions::view_height (render/auto_detail.h); 0 without one
+    bool sloppy = false;            // meshopt_simplifySloppy made it
+};
 
 struct PreparedObject {
     Mesh mesh;                // object space, normals filled in
@@ -19,6 +30,10 @@ struct PreparedObject {
     glm::dmat3 normal_matrix{1.0};  // inverse transpose of the model's upper 3x3
     bool mirrored = false;    // det < 0: counter-clockwise triangles appear clockwise on screen
     Material material;
+    DetailChoice detail;      // meshes from files only
+    // The chain the level was chosen from, where one was made ("detail": "auto") or given
+    // (PrepareOptions::chains); null otherwise. Shared by every preparation of the scene that is given it.
+    std::shared_ptr<const LodChain> lod;
 };
 
 struct PreparedScene {
@@ -30,11 +45,21 @@ struct PrepareOptions {
     bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
     std::string source;           // the scene's file, for the message of a scene past the vertex limit
     double max_vertices = kMaxMeshVertices;  // in all the scene's meshes (a test lowers it)
+    // The image height the scene is drawn at: "detail": "auto" chooses its level for it, and
+    // DetailChoice::error_px is projected to it. 0: no view known, and "auto" draws the mesh in full.
+    int view_height = 0;
+    // Meshes from files already read, and simplified, by object index (chains_of a preparation of the
+    // same scene): each such object's authored mesh and levels are taken from its chain rather than read
+    // and simplified again. A null entry, or none, reads the file.
+    std::vector<std::shared_ptr<const LodChain>> chains;
 };
 
 // Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file,
 // and ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all.
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = {});
+
+// Each object's PreparedObject::lod, for PrepareOptions::chains.
+std::vector<std::shared_ptr<const LodChain>> chains_of(const PreparedScene& scene);
 
 // M = T * Rz * Ry * Rx * S, rotations in degrees.
 glm::dmat4 model_matrix(const Object& object);
@@ -56,7 +81,7 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
 
 // What the front ends open: "" is the default scene, a path ending in .obj (any case) a framed OBJ
 // (prepare_obj), anything else a scene file. Throws InputError naming the file.
-PreparedScene load_prepared(const std::string& path);
+PreparedScene load_prepared(const std::string& path, PrepareOptions options = {});
 bool is_obj_path(const std::filesystem::path& path);
 
 } // namespace shadelab

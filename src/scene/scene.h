@@ -52,6 +52,12 @@ struct MeshSpec {
     // render from the projected size and the variant (render/auto_tessellation.h), for this RMSE.
     bool auto_tessellation = false;
     double target_error = 0.01;
+    // Primitive::File: the level of detail drawn (mesh/lod.h), as the share of the authored triangles
+    // (1: the mesh as authored), or with "detail": "auto" the coarsest level whose geometric error,
+    // projected for the view and image height, is within max_error_px (render/auto_detail.h).
+    double detail = 1.0;
+    bool auto_detail = false;
+    double max_error_px = 0.5;
 };
 
 struct Object {

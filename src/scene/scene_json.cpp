@@ -182,6 +182,23 @@ struct Reader {
         }
     }
 
+    // "detail": a share of the authored triangles in (0, 1], or "auto" with an optional "max_error_px" > 0.
+    void detail(const json& j, const std::string& path, MeshSpec& m) const {
+        const json* d = find(j, "detail");
+        const json* e = find(j, "max_error_px");
+        if (d && d->is_string()) {
+            if (string(*d, child(path, "detail")) != "auto") fail(child(path, "detail"), "must be \"auto\" or a share of the authored triangles in (0, 1]");
+            m.auto_detail = true;
+        } else if (d) {
+            m.detail = number(*d, child(path, "detail"));
+            if (!(m.detail > 0 && m.detail <= 1)) fail(child(path, "detail"), "must be \"auto\" or a share of the authored triangles in (0, 1]");
+        }
+        if (!e) return;
+        if (!m.auto_detail) fail(child(path, "max_error_px"), "needs \"detail\": \"auto\"");
+        m.max_error_px = number(*e, child(path, "max_error_px"));
+        if (!(m.max_error_px > 0)) fail(child(path, "max_error_px"), "must be > 0 (pixels)");
+    }
+
     MeshSpec mesh(const json& j, const std::string& path) const {
         object(j, path);
         const json* prim = find(j, "primitive");
@@ -190,13 +207,14 @@ struct Reader {
         if (!prim && !file) fail(path, "needs \"primitive\" or \"file\"");
         MeshSpec m;
         if (file) {
-            check_keys(j, path, {"file"}, "a mesh file");
+            check_keys(j, path, {"file", "detail", "max_error_px"}, "a mesh file");
             const std::string p = string(*file, child(path, "file"));
             if (p.empty()) fail(child(path, "file"), "must not be empty");
             if (p.find('\0') != std::string::npos) fail(child(path, "file"), "must not contain a NUL character");
             m.primitive = Primitive::File;
             // Existence is the OBJ reader's to report, with the file's own name in the message.
             m.file = fs::path(p).is_absolute() ? fs::path(p) : base_dir / p;
+            detail(j, path, m);
             return m;
         }
         const std::string kind = string(*prim, child(path, "primitive"));

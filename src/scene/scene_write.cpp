@@ -44,6 +44,12 @@ json mesh(const MeshSpec& m) {
         j["tessellation"] = "auto";
         j["target_error"] = m.target_error;
     }
+    if (m.primitive == Primitive::File && m.auto_detail) {
+        j["detail"] = "auto";
+        j["max_error_px"] = m.max_error_px;
+    } else if (m.primitive == Primitive::File && m.detail < 1.0) {
+        j["detail"] = m.detail;
+    }
     return j;
 }
 
