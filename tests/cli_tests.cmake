@@ -52,9 +52,10 @@ cli_test(compare_variant_twice 2 "--shading/--variant phong: named twice" compar
 cli_test(compare_no_objects 2 "no_objects.json: no objects to compare" compare ${SCENES}/no_objects.json --out ${OUT}/compare-bad)
 cli_test(compare_scene_twice 2 "highlight.json: named highlight as an earlier scene is"
          compare ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/highlight.json --out ${OUT}/compare-bad)
-# A mesh's reference at 4 x 4096: the icosahedron's 20 triangles split 2048 x 2048 ways, refused before any sweep.
-cli_test(compare_split_too_fine 2 "icosahedron.obj at tessellation 16384: 20 triangles, each split into 2048x2048, would make 42004500 vertices, at most 33554432 (its reference, at 4 times the finest level): sweep coarser --tessellations"
-         compare ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj --tessellations 4096 --out ${OUT}/compare-bad)
+cli_test(compare_bad_detail 2 "--details 2: expected shares of the authored triangles in (0, 1], such as 1/4 or 0.25"
+         compare --details 1,2 --out ${OUT}/compare-bad)
+cli_test(compare_bad_detail_fraction 2 "--details 1/0: expected shares" compare --details 1/0 --out ${OUT}/compare-bad)
+cli_test(compare_detail_twice 2 "--details 0.25: named twice" compare --details 1/4,0.25 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)

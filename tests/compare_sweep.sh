@@ -18,7 +18,8 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
 fi
 rows=$(($(wc -l <"$out/full/results.csv") - 1))
 [ "$rows" = 6 ] || fail "expected 6 rows (3 variants x 2 levels), got $rows"
-head -1 "$out/full/results.csv" | grep -q "^scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch" || fail "CSV columns"
+head -1 "$out/full/results.csv" | grep -q "^scene,shading,tessellation,detail,geometric_error_px,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch" || fail "CSV columns"
+grep -q "^highlight,gouraud,8,,,48," "$out/full/results.csv" || fail "a primitive's row has a detail: $(grep gouraud,8 "$out/full/results.csv")"
 grep -q '"recommendation"' "$out/full/results.json" || fail "no recommendation in the JSON"
 ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 # Shards: 0/2 and 1/2 together hold every row, and --merge joins them.
@@ -64,4 +65,24 @@ mkdir -p "$out/html"; cp "$variant" "$out/html/<i>odd.frag"
 "$shadelab" compare "$scene" --shading "" --variant "$out/html/<i>odd.frag" --tessellations 8 --size 32x32 --frames 1 \
   --sweep-light 0 --quiet --out "$out/html/run" >"$out.log" 2>&1 || { cat "$out.log"; fail "sweep of an odd name"; }
 grep -q "&lt;i&gt;odd t8" "$out/html/run/report.html" && ! grep -q "<i>odd" "$out/html/run/report.html" || fail "a variant's name unescaped in the report"
+# A mesh from a file is swept on its level of detail, against itself as authored: Phong at detail 1 is
+# its own reference (RMSE 0), and no tessellation applies to it. A scene of a sphere and the mesh
+# sweeps each on its own axis at the same step.
+obj="$(dirname "$0")/data/icosphere.obj"
+"$shadelab" compare "$obj" --shading gouraud,phong --details 1,1/4 --size 64x64 --frames 1 --sweep-light 4 --quiet --no-charts \
+  --out "$out/mesh" >"$out.log" 2>&1 || { cat "$out.log"; fail "mesh sweep exited $?"; }
+[ $(($(wc -l <"$out/mesh/results.csv") - 1)) = 4 ] || fail "expected 4 rows (2 variants x 2 details)"
+grep -q "^icosphere,phong,,1,0,320,.*,0,999.000,0,0,0,0,0,0.0000,0,[0-9]*,[0-9]*,[0-9]*,phong as authored,0$" "$out/mesh/results.csv" ||
+  fail "phong at detail 1 is not its own reference: $(grep '^icosphere,phong,,1,' "$out/mesh/results.csv")"
+grep -q "^icosphere,gouraud,,0.25,[0-9.]*,80," "$out/mesh/results.csv" || fail "no row at detail 1/4 of 80 triangles"
+ls "$out/mesh/images" | grep -q "^icosphere-gouraud-d0.25-heat.png$" || fail "no heat map at detail 1/4"
+grep -q '"detail": 0.25' "$out/mesh/results.json" || fail "the light arc's detail"
+grep -q "icosphere        phong        detail 1 (320 triangles" "$out.log" || { cat "$out.log"; fail "no level of detail per variant printed"; }
+mkdir -p "$out/mixed-scene"; printf '{"objects": [{"mesh": {"primitive": "sphere"}, "translate": [-1.2, 0, 0]},
+  {"mesh": {"file": "%s"}, "translate": [1.2, 0, 0]}]}' "$(cd "$(dirname "$obj")" && pwd)/icosphere.obj" >"$out/mixed-scene/both.json"
+"$shadelab" compare "$out/mixed-scene/both.json" --shading phong --tessellations 8,16,32 --details 1,1/4 --size 64x64 --frames 1 \
+  --sweep-light 0 --quiet --no-charts --out "$out/mixed-scene/run" >"$out.log" 2>&1 || { cat "$out.log"; fail "mixed sweep exited $?"; }
+cut -d, -f1-4 "$out/mixed-scene/run/results.csv" | tail -n +2 | tr '\n' ' ' | grep -qx "both,phong,8,0.25 both,phong,16,1 both,phong,32,1 " ||
+  fail "mixed steps: $(cut -d, -f1-4 "$out/mixed-scene/run/results.csv" | tr '\n' ' ')"
+grep -q "phong at tessellation 128 with meshes from files as authored" "$out/mixed-scene/run/results.csv" || fail "mixed reference"
 echo ok

@@ -30,7 +30,7 @@ protected:
         s.frames = 1;
         return s;
     }
-    static Row run(const SweepScene& scene, Shading shading, int level) {
+    static Row run(const SweepScene& scene, Shading shading, const Level& level) {
         const Reference ref = make_reference(test::gpu(), scene, variant(shading), settings());
         Shot shot;
         return measure(test::gpu(), scene, variant(shading), level, ref, settings(), shot);
@@ -40,8 +40,8 @@ protected:
 TEST_F(CompareTest, GouraudLosesTheTightHighlightOnTheCoarsestMeshAndPhongKeepsIt) {
     // Measured at 128x128: Gouraud 0.997 (the highlight is gone), Phong 0.012.
     const SweepScene scene = builtin("highlight");
-    const Row gouraud = run(scene, Shading::Gouraud, 8);
-    const Row phong = run(scene, Shading::Phong, 8);
+    const Row gouraud = run(scene, Shading::Gouraud, {8});
+    const Row phong = run(scene, Shading::Phong, {8});
     EXPECT_GT(gouraud.peak_err, 0.8);
     EXPECT_LT(phong.peak_err, 0.05);
     EXPECT_EQ(gouraud.reference, "analytic ray-cast");
@@ -55,7 +55,7 @@ TEST_F(CompareTest, ErrorFallsAsTessellationRisesForEachVariant) {
             double previous = 1e9;
             for (int level : {8, 32, 128}) {
                 Shot shot;
-                const Row row = measure(test::gpu(), scene, variant(s), level, ref, settings(), shot);
+                const Row row = measure(test::gpu(), scene, variant(s), {level}, ref, settings(), shot);
                 EXPECT_LT(row.error.rmse, previous) << name << " " << to_string(s) << " at " << level;
                 previous = row.error.rmse;
                 EXPECT_GT(row.wall_ms, 0);
@@ -67,7 +67,7 @@ TEST_F(CompareTest, ErrorFallsAsTessellationRisesForEachVariant) {
 
 TEST_F(CompareTest, PhongOnCreasedCubeMatchesTheAnalyticCube) {
     // The creased cube's face normals are the surface's own: Phong is exact up to float rounding.
-    const Row row = run(builtin("cube-creased"), Shading::Phong, 8);
+    const Row row = run(builtin("cube-creased"), Shading::Phong, {8});
     EXPECT_LT(row.error.max_err, 1.0 / 255.0);
     EXPECT_EQ(row.error.coverage_mismatch, 0);
 }
@@ -76,7 +76,7 @@ TEST_F(CompareTest, RecommendationMeetsItsTarget) {
     const SweepScene scene = builtin("highlight");
     std::vector<Row> rows;
     for (Shading s : {Shading::Gouraud, Shading::Phong})
-        for (int level : {8, 32, 128}) rows.push_back(run(scene, s, level));
+        for (int level : {8, 32, 128}) rows.push_back(run(scene, s, {level}));
     const double target = 0.01;
     const auto recs = recommend(rows, target);
     ASSERT_EQ(recs.size(), 1u);
@@ -88,7 +88,7 @@ TEST_F(CompareTest, RecommendationMeetsItsTarget) {
 
 TEST_F(CompareTest, LightArcShowsGouraudPoppingAndPhongSteady) {
     // Measured at 128x128, 30 steps over 120 degrees, tessellation 16: peak CV Gouraud about 2, Phong 0.002.
-    const auto series = light_sweep(test::gpu(), builtin("highlight"), {variant(Shading::Gouraud), variant(Shading::Phong)}, 16, 30,
+    const auto series = light_sweep(test::gpu(), builtin("highlight"), {variant(Shading::Gouraud), variant(Shading::Phong)}, {16}, 30,
                                     120.0, settings());
     ASSERT_EQ(series.size(), 3u);  // the Phong reference, Gouraud, Phong
     EXPECT_EQ(series[0].shading, "reference-phong");
@@ -108,7 +108,7 @@ TEST_F(CompareTest, AutoTessellationMeetsItsTargetOnTheBuiltInScenes) {
             for (double target : {0.02, 0.01}) {
                 const int level = auto_level(scene.scene.objects[0], scene.scene.camera, s, target, 128, 128);
                 Shot shot;
-                const Row row = measure(test::gpu(), scene, variant(s), level, ref, settings(), shot);
+                const Row row = measure(test::gpu(), scene, variant(s), {level}, ref, settings(), shot);
                 EXPECT_LE(row.error.rmse, target) << name << " " << to_string(s) << " at " << level;
                 std::printf("auto %s %s target %.3f: level %d, rmse %.5f\n", name, to_string(s), target, level, row.error.rmse);
             }
@@ -139,7 +139,7 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
     const SweepScene highlight = builtin("highlight");
     const Reference ref = make_reference(test::gpu(), highlight, variant(Shading::Phong), small_target);
     Shot shot;
-    EXPECT_EQ(error_of([&] { measure(small, highlight, variant(Shading::Phong), 64, ref, small_target, shot); }),
+    EXPECT_EQ(error_of([&] { measure(small, highlight, variant(Shading::Phong), {64}, ref, small_target, shot); }),
               "built-in scene highlight, phong at tessellation 64: objects[0]: its mesh of 3968 triangles needs 48 KiB of "
               "vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one allocation, and this device "
               "allows at most 92 KiB");
@@ -153,35 +153,62 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
               path + ", the analytic blinn-phong reference: --size 64x48: its colour target needs 48 KiB in one allocation, "
                      "and this device allows at most 1 KiB");
 
-    // A mesh without an analytic form is referred to Phong at the finest level times the factor:
-    // 8 x 4 = 32 splits each of the icosahedron's 20 triangles into 16, and 320 triangles' indices
-    // take 7,680 bytes; a 4x4 target is 256.
+    // A mesh from a file is referred to Phong on the mesh as authored: the icosphere's 1280 triangles,
+    // whose indices take 30,720 bytes; a 4x4 target is 256.
     SweepSettings tiny = small_target;
     tiny.width = tiny.height = 4;
-    tiny.finest_level = 8;
-    small.max_allocation = 7'679;
-    EXPECT_EQ(error_of([&] { make_reference(small, builtin("obj-icosahedron"), variant(Shading::Gouraud), tiny); }),
-              "built-in scene obj-icosahedron, the phong reference at tessellation 32: objects[0] (icosahedron.obj): its mesh "
-              "of 320 triangles needs 8 KiB of vertices and 8 KiB of indices (each triangle's twice, for the cull), each in "
-              "one allocation, and this device allows at most 7 KiB");
+    small.max_allocation = 30'719;
+    EXPECT_EQ(error_of([&] { make_reference(small, builtin("obj-icosphere"), variant(Shading::Gouraud), tiny); }),
+              "built-in scene obj-icosphere, the phong reference as authored: objects[0] (icosphere.obj): its mesh "
+              "of 1280 triangles needs 16 KiB of vertices and 30 KiB of indices (each triangle's twice, for the cull), each in "
+              "one allocation, and this device allows at most 29 KiB");
 
     // The light arc names the series that failed: a variant at the arc's level, or the reference
     // beside it (analytic here, or the finer mesh's level), not the arc's level for both.
     const std::vector<Variant> phong = {variant(Shading::Phong)};
     small.max_allocation = 95'231;
-    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, 64, 2, 120.0, small_target); }),
+    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, {64}, 2, 120.0, small_target); }),
               "built-in scene highlight, the light arc, phong at tessellation 64: objects[0]: its mesh of 3968 triangles "
               "needs 48 KiB of vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one "
               "allocation, and this device allows at most 92 KiB");
     small.max_allocation = 1024;
-    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, 64, 2, 120.0, small_target); }),
+    EXPECT_EQ(error_of([&] { light_sweep(small, highlight, phong, {64}, 2, 120.0, small_target); }),
               "built-in scene highlight, the light arc's analytic phong reference: --size 64x48: its colour target needs "
               "48 KiB in one allocation, and this device allows at most 1 KiB");
-    small.max_allocation = 7'679;
-    EXPECT_EQ(error_of([&] { light_sweep(small, builtin("obj-icosahedron"), phong, 1, 2, 120.0, tiny); }),
-              "built-in scene obj-icosahedron, the light arc's phong reference at tessellation 32: objects[0] "
-              "(icosahedron.obj): its mesh of 320 triangles needs 8 KiB of vertices and 8 KiB of indices (each "
-              "triangle's twice, for the cull), each in one allocation, and this device allows at most 7 KiB");
+    small.max_allocation = 30'719;
+    EXPECT_EQ(error_of([&] { light_sweep(small, builtin("obj-icosphere"), phong, {8, 0.0625}, 2, 120.0, tiny); }),
+              "built-in scene obj-icosphere, the light arc's phong reference as authored: objects[0] (icosphere.obj): its "
+              "mesh of 1280 triangles needs 16 KiB of vertices and 30 KiB of indices (each triangle's twice, for the cull), "
+              "each in one allocation, and this device allows at most 29 KiB");
+}
+
+// A mesh from a file is swept on its level of detail against the mesh as authored: Phong at detail 1 is
+// its own reference (error 0 by construction, the chart's floor), and every variant's error and the
+// projected geometric error grow as the detail falls.
+TEST_F(CompareTest, MeshFromAFileIsSweptOnItsLevelOfDetailAgainstTheMeshAsAuthored) {
+    const SweepScene scene = builtin("obj-icosphere");
+    const Row exact = run(scene, Shading::Phong, {8, 1.0});
+    EXPECT_EQ(exact.error.rmse, 0.0);
+    EXPECT_EQ(exact.error.max_err, 0.0);
+    EXPECT_EQ(exact.error.coverage_mismatch, 0);
+    EXPECT_EQ(exact.reference, "phong as authored");
+    EXPECT_EQ(exact.tessellation, 0);
+    EXPECT_EQ(exact.detail, 1.0);
+    EXPECT_EQ(exact.triangles, 1280u);
+    EXPECT_EQ(exact.geometric_error_px, 0.0);
+    for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) {
+        const Reference ref = make_reference(test::gpu(), scene, variant(s), settings());
+        double previous = -1, previous_px = -1;
+        for (double detail : {1.0, 0.25, 0.0625}) {
+            Shot shot;
+            const Row row = measure(test::gpu(), scene, variant(s), {8, detail}, ref, settings(), shot);
+            EXPECT_GT(row.error.rmse, previous) << to_string(s) << " at detail " << detail;
+            EXPECT_GT(row.geometric_error_px, previous_px) << to_string(s) << " at detail " << detail;
+            EXPECT_EQ(row.triangles, size_t(1280 * detail));
+            previous = row.error.rmse;
+            previous_px = row.geometric_error_px;
+        }
+    }
 }
 
 } // namespace

@@ -1,4 +1,5 @@
-// The CPU parts of `shadelab compare`: tessellation levels, mesh subdivision, the recommendation.
+// The CPU parts of `shadelab compare`: tessellation levels and levels of detail, mesh subdivision, the
+// recommendation.
 #include <gtest/gtest.h>
 
 #include "compare/results.h"
@@ -19,10 +20,10 @@ TEST(CompareLevels, LevelSetsSegmentsAndRings) {
     SweepScene s;
     s.scene.objects.resize(1);
     s.scene.objects[0].mesh.primitive = Primitive::Sphere;
-    EXPECT_EQ(prepare_at_level(s, 8).objects[0].mesh.triangle_count(), make_sphere(8, 4).triangle_count());
-    EXPECT_EQ(prepare_at_level(s, 64).objects[0].mesh.triangle_count(), make_sphere(64, 32).triangle_count());
+    EXPECT_EQ(prepare_at_level(s, {8}).objects[0].mesh.triangle_count(), make_sphere(8, 4).triangle_count());
+    EXPECT_EQ(prepare_at_level(s, {64}).objects[0].mesh.triangle_count(), make_sphere(64, 32).triangle_count());
     s.scene.objects[0].mesh.primitive = Primitive::Cube;
-    EXPECT_EQ(prepare_at_level(s, 32).objects[0].mesh.triangle_count(), 12u * 16u);
+    EXPECT_EQ(prepare_at_level(s, {32}).objects[0].mesh.triangle_count(), 12u * 16u);
 }
 
 TEST(CompareSubdivide, SplitsEachTriangleIntoKSquaredOnTheSameSurface) {
@@ -43,8 +44,7 @@ TEST(CompareSubdivide, SplitsEachTriangleIntoKSquaredOnTheSameSurface) {
 }
 
 // The split makes (k + 1)(k + 2) / 2 vertices a triangle, so the cube's 12 pass the limit of 2^25 at
-// k = 2364 (33,573,540) and not at 2363 (33,545,160). The refusal comes before any vertex is made, and
-// check_split finds it without splitting.
+// k = 2364 (33,573,540) and not at 2363 (33,545,160). The refusal comes before any vertex is made.
 TEST(CompareSubdivide, RefusesASplitPastTheVertexLimitBeforeMakingIt) {
     try {
         subdivide(make_cube(), 2364);
@@ -52,20 +52,38 @@ TEST(CompareSubdivide, RefusesASplitPastTheVertexLimitBeforeMakingIt) {
     } catch (const InputError& e) {
         EXPECT_STREQ(e.what(), "12 triangles, each split into 2364x2364, would make 33573540 vertices, at most 33554432");
     }
-    SweepScene s;
-    s.source = "cube scene";
-    s.scene.objects.resize(1);
-    s.scene.objects[0].mesh.primitive = Primitive::Cube;
-    EXPECT_NO_THROW(check_split(s, 8 * 2363));
-    try {
-        check_split(s, 8 * 2364);
-        ADD_FAILURE() << "not refused";
-    } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "cube scene at tessellation 18912: 12 triangles, each split into 2364x2364, would make 33573540 vertices, at most 33554432");
-    }
-    // Spheres are not split, whatever the level (their own limit is make_sphere's).
-    s.scene.objects[0].mesh.primitive = Primitive::Sphere;
-    EXPECT_NO_THROW(check_split(s, 8 * 2364));
+}
+
+// A scene's steps: its primitives on the tessellations, its meshes from files on the details, both from
+// coarse to fine; a scene of both pairs them, the shorter list's finest repeated.
+TEST(CompareLevels, EachObjectOnItsOwnAxisAtTheSameStep) {
+    SweepScene prims;
+    prims.scene.objects.resize(1);
+    const auto steps = [](const std::vector<Level>& levels) {
+        std::vector<std::pair<int, double>> out;
+        for (const Level& l : levels) out.emplace_back(l.tessellation, l.detail);
+        return out;
+    };
+    EXPECT_EQ(steps(sweep_levels(prims, {32, 8, 16}, {1, 0.5})), (std::vector<std::pair<int, double>>{{8, 1.0}, {16, 1.0}, {32, 1.0}}));
+    SweepScene files = prims;
+    files.scene.objects[0].mesh.primitive = Primitive::File;
+    LodChain chain;
+    for (double share : {1.0, 0.5, 0.25}) chain.levels.push_back({share, {}, 0, false});
+    files.chains = {std::make_shared<const LodChain>(chain)};
+    std::vector<double> skipped;
+    const auto file_steps = sweep_levels(files, {8, 16}, {1, 0.125, 0.5, 0.25}, &skipped);
+    ASSERT_EQ(file_steps.size(), 3u);  // 1/8: the chain stops at 1/4
+    EXPECT_EQ(file_steps[0].detail, 0.25);
+    EXPECT_EQ(file_steps[2].detail, 1.0);
+    EXPECT_EQ(skipped, std::vector<double>{0.125});
+    SweepScene both = files;
+    both.scene.objects.resize(2);  // a sphere beside the mesh
+    both.chains.push_back(nullptr);
+    EXPECT_EQ(steps(sweep_levels(both, {8, 16, 32, 64}, {0.5, 1})),
+              (std::vector<std::pair<int, double>>{{8, 0.5}, {16, 1.0}, {32, 1.0}, {64, 1.0}}));
+    EXPECT_EQ(level_text(both, {16, 0.25}), "tessellation 16, detail 1/4");
+    EXPECT_EQ(level_text(files, {16, 0.25}), "detail 1/4");
+    EXPECT_EQ(level_text(prims, {16, 0.25}), "tessellation 16");
 }
 
 Row row(const std::string& scene, const std::string& shading, double rmse, double ms, uint64_t invocations) {
@@ -87,7 +105,7 @@ TEST(CompareRecommend, CheapestThatMeetsTheTargetPerScene) {
     ASSERT_TRUE(recs[0].row);
     EXPECT_EQ(recs[0].row->shading, "blinn");  // same time as gouraud, fewer invocations
     EXPECT_FALSE(recs[1].row);                 // nothing in b meets 0.01
-    const auto j = recommendation_json(recs, 0.01);
+    const auto j = recommendation_json(rows, 0.01);
     EXPECT_EQ(j["scenes"]["a"]["shading"], "blinn");
     EXPECT_TRUE(j["scenes"]["b"].is_null());
 }
@@ -121,6 +139,31 @@ TEST(CompareRecommend, NeverAPictureThatMissesTheReference) {
     EXPECT_FALSE(recommend({none, few}, 0.01).at(0).row);
 }
 
+// Per variant, the cheapest of its own rows: the level of detail each needs.
+TEST(CompareRecommend, PerVariantTheCheapestOfItsOwnRows) {
+    std::vector<Row> rows;
+    for (double detail : {0.25, 0.5, 1.0}) {
+        rows.push_back(row("bunny", "phong", detail == 0.25 ? 0.02 : 0.005, 1.0 + detail, 10));
+        rows.push_back(row("bunny", "gouraud", detail == 1.0 ? 0.008 : 0.03, 0.5 + detail, 10));
+        rows.back().detail = rows[rows.size() - 2].detail = detail;
+    }
+    rows.push_back(row("sphere", "phong", 0.5, 1, 1));
+    const auto recs = recommend_per_variant(rows, 0.01);
+    ASSERT_EQ(recs.size(), 3u);  // the sphere has Phong's rows only
+    EXPECT_EQ(recs[0].scene, "bunny");
+    EXPECT_EQ(recs[0].shading, "phong");
+    ASSERT_TRUE(recs[0].row);
+    EXPECT_EQ(recs[0].row->detail, 0.5);  // 1/4 misses the target
+    EXPECT_EQ(recs[1].shading, "gouraud");
+    ASSERT_TRUE(recs[1].row);
+    EXPECT_EQ(recs[1].row->detail, 1.0);
+    EXPECT_EQ(recs[2].scene, "sphere");
+    EXPECT_FALSE(recs[2].row);
+    const auto j = recommendation_json(rows, 0.01);
+    EXPECT_EQ(j["per_variant"][0]["choice"]["detail"], 0.5);
+    EXPECT_TRUE(j["per_variant"][0]["choice"]["tessellation"].is_null());
+}
+
 TEST(CompareResults, RowsRoundTripThroughJson) {
     Row r = row("s", "phong", 0.01, 1.5, 7);
     r.tessellation = 32;
@@ -137,6 +180,19 @@ TEST(CompareResults, RowsRoundTripThroughJson) {
     EXPECT_EQ(back.error.coverage_mismatch, 12);
     EXPECT_EQ(back.error.rmse, 0.01);
     EXPECT_THROW(row_from_json(nlohmann::json::object(), "x.json"), InputError);
+    // A mesh from a file: a detail and its error in pixels, no tessellation (null, read back as 0).
+    r.tessellation = 0;
+    r.detail = 0.125;
+    r.geometric_error_px = 0.75;
+    const nlohmann::json mesh = row_json(r);
+    EXPECT_TRUE(mesh["tessellation"].is_null());
+    const Row mesh_back = row_from_json(mesh, "x.json");
+    EXPECT_EQ(mesh_back.detail, 0.125);
+    EXPECT_EQ(mesh_back.geometric_error_px, 0.75);
+    EXPECT_EQ(mesh_back.tessellation, 0);
+    nlohmann::json neither = mesh;
+    neither["detail"] = nullptr;
+    EXPECT_THROW(row_from_json(neither, "x.json"), InputError);
 }
 
 } // namespace

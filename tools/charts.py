@@ -36,9 +36,37 @@ def by_scene(rows):
 
 def series(rows):
     out = {}
-    for r in sorted(rows, key=lambda r: r["tessellation"]):
+    for r in sorted(rows, key=lambda r: (r["triangles"], r.get("tessellation") or 0, r.get("detail") or 0)):
         out.setdefault(r["shading"], []).append(r)
     return out
+
+
+def share(d):
+    """A share of the authored triangles as the command line writes it: 1, 1/4, or 0.3."""
+    if d >= 1:
+        return "1"
+    inv = 1 / d
+    return f"1/{round(inv)}" if abs(inv - round(inv)) < 1e-9 * inv else f"{d:.4g}"
+
+
+def level(r):
+    """A row's level: "t16", "detail 1/4", or both, as its scene has primitives, meshes from files, or both."""
+    parts = []
+    if r.get("tessellation"):
+        parts.append(f"t{r['tessellation']}")
+    if r.get("detail"):
+        parts.append(f"detail {share(r['detail'])}")
+    return ", ".join(parts)
+
+
+def is_mesh_scene(rows):
+    """A scene whose meshes come from files only: its axis is the level of detail."""
+    return all(r.get("detail") and not r.get("tessellation") for r in rows)
+
+
+def own_reference(r):
+    """Phong (or Blinn-Phong) on the mesh as authored is the reference itself: error 0 by construction."""
+    return r.get("detail") == 1 and not r.get("tessellation") and r["shading"] in ("phong", "blinn-phong") and r["rmse"] == 0
 
 
 def floor_err(x):
@@ -46,9 +74,19 @@ def floor_err(x):
     return max(x, 1e-7)
 
 
+def reference_floor(rows):
+    """Where a panel draws the rows that are their own reference: a quarter below its least other error."""
+    errs = [r["rmse"] for r in rows if r["rmse"] > 0 and not own_reference(r)]
+    return min(errs) / 4 if errs else 1e-7
+
+
+def plotted_err(r, rows):
+    return reference_floor(rows) if own_reference(r) else floor_err(r["rmse"])
+
+
 def pareto(rows):
     """Points no other point beats in both time and error: the cheapest way to each accuracy."""
-    pts = sorted(((r["wall_ms"], floor_err(r["rmse"])) for r in rows))
+    pts = sorted(((r["wall_ms"], plotted_err(r, rows)) for r in rows))
     front, best = [], math.inf
     for t, e in pts:
         if e < best:
@@ -93,7 +131,12 @@ def chart_error_vs_time(doc, out):
     fig, axes = grid(len(scenes))
     for ax, (scene, rows) in zip(axes, scenes.items()):
         for name, s in series(rows).items():
+            s = [r for r in s if not own_reference(r)]
             ax.plot([r["wall_ms"] for r in s], [floor_err(r["rmse"]) for r in s], "o-", color=colour(name), label=name, ms=4)
+        floor = [r for r in rows if own_reference(r)]
+        if floor:
+            ax.plot([r["wall_ms"] for r in floor], [reference_floor(rows)] * len(floor), "k*", ms=9,
+                    label="as authored: the reference itself (error 0, drawn at the floor)")
         front = pareto(rows)
         ax.step([p[0] for p in front], [p[1] for p in front], "k--", where="post", lw=1, label="Pareto frontier")
         ax.set_yscale("log")
@@ -110,14 +153,33 @@ def chart_error_vs_triangles(doc, out):
     scenes = by_scene(doc["rows"])
     fig, axes = grid(len(scenes))
     for ax, (scene, rows) in zip(axes, scenes.items()):
+        # A mesh from a file is drawn against its level of detail; the triangles are on the panel's top axis.
+        mesh = is_mesh_scene(rows)
         for name, s in series(rows).items():
+            s = [r for r in s if not own_reference(r)]
             k = slope(s)
             label = f"{name} (slope {k:.2f})" if k is not None else name
-            ax.plot([r["triangles"] for r in s], [floor_err(r["rmse"]) for r in s], "o-", color=colour(name), label=label, ms=4)
-        ax.set_xscale("log")
+            xs = [r["detail"] if mesh else r["triangles"] for r in s]
+            ax.plot(xs, [floor_err(r["rmse"]) for r in s], "o-", color=colour(name), label=label, ms=4)
+        floor = [r for r in rows if own_reference(r)]
+        if floor:
+            ax.plot([1] * len(floor), [reference_floor(rows)] * len(floor), "k*", ms=9,
+                    label="as authored: the reference itself (error 0, drawn at the floor)")
+        ax.set_xscale("log", base=2 if mesh else 10)
         ax.set_yscale("log")
-        ax.set_title(scene)
-        ax.set_xlabel("triangles")
+        if mesh:
+            details = sorted({r["detail"] for r in rows})
+            ax.set_xticks(details)
+            ax.set_xticklabels([share(d) for d in details], fontsize=7)
+            top = ax.secondary_xaxis("top")
+            top.set_xticks(details)
+            tris = {r["detail"]: r["triangles"] for r in rows}
+            top.set_xticklabels([f"{tris[d]:,}" for d in details], fontsize=6)
+            ax.set_title(f"{scene} (triangles on top)", fontsize=9)
+            ax.set_xlabel("detail: share of the authored triangles")
+        else:
+            ax.set_title(scene)
+            ax.set_xlabel("triangles")
         ax.set_ylabel("RMSE (linear)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6)
@@ -138,7 +200,7 @@ def chart_stability(doc, out):
         if not ref:
             b.plot(s["angle_deg"], [math.nan if v is None else v for v in s["centroid_err_px"]], label=s["shading"], **style)
     first = st[0]
-    a.set_title(f"highlight peak as the light moves ({first['scene']}, tessellation {first['tessellation']})")
+    a.set_title(f"highlight peak as the light moves ({first['scene']}, {level(first)})")
     a.set_xlabel("light angle (degrees)")
     a.set_ylabel("peak specular intensity")
     a.legend(fontsize=7)
@@ -166,7 +228,7 @@ def fmt(v, digits=4):
     return html.escape(str(v))
 
 
-COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "gpu_ms", "vertex_invocations",
+COLUMNS = ["scene", "shading", "tessellation", "detail", "geometric_error_px", "triangles", "wall_ms", "gpu_ms", "vertex_invocations",
            "fragment_invocations", "rmse", "psnr", "max_err", "p99_err", "over_2", "over_8", "peak_err",
            "centroid_px", "coverage_mismatch", "nonfinite_pixels"]
 
@@ -174,8 +236,8 @@ COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "gpu_ms",
 def strip(out, r):
     cells = "".join(
         f"<figure><img src='{embed(os.path.join(out, r[key]))}'><figcaption>{html.escape(cap)}</figcaption></figure>"
-        for key, cap in (("reference_image", "reference"), ("image", f"{r['shading']} t{r['tessellation']}"), ("heat_image", "heat map")))
-    return f"<div class='strip'><h4>{html.escape(r['scene'])}: {html.escape(r['shading'])} at tessellation {r['tessellation']}, RMSE {r['rmse']:.4g}, peak error {r['peak_err']:.3g}</h4>{cells}</div>"
+        for key, cap in (("reference_image", "reference"), ("image", f"{r['shading']} {level(r)}"), ("heat_image", "heat map")))
+    return f"<div class='strip'><h4>{html.escape(r['scene'])}: {html.escape(r['shading'])} at {html.escape(level(r))}, RMSE {r['rmse']:.4g}, peak error {r['peak_err']:.3g}</h4>{cells}</div>"
 
 
 def report(doc, out, charts):
@@ -201,9 +263,21 @@ def report(doc, out, charts):
     if rec:
         parts.append(f"<h2>Recommendation (RMSE &le; {rec['target_rmse']})</h2><ul>")
         for scene, r in rec["scenes"].items():
-            text = f"{r['shading']} at tessellation {r['tessellation']} (RMSE {r['rmse']:.4g}, {r['wall_ms']:.3f} ms, {r['triangles']} triangles)" if r else "no swept configuration meets the target"
+            text = f"{r['shading']} at {level(r)} (RMSE {r['rmse']:.4g}, {r['wall_ms']:.3f} ms, {r['triangles']} triangles)" if r else "no swept configuration meets the target"
             parts.append(f"<li><b>{html.escape(scene)}</b>: {html.escape(text)}</li>")
         parts.append("</ul>")
+        # For a mesh from a file, the question its axis answers: how few triangles each variant needs.
+        mesh_scenes = {scene for scene, srows in by_scene(rows).items() if any(r.get("detail") for r in srows)}
+        per_variant = [p for p in rec.get("per_variant", []) if p["scene"] in mesh_scenes]
+        if per_variant:
+            parts.append(f"<h3>The cheapest level of detail of each variant (RMSE &le; {rec['target_rmse']})</h3>"
+                         "<table><tr><th>scene</th><th>variant</th><th>level</th><th>triangles</th><th>RMSE</th><th>ms per frame</th></tr>")
+            for p in per_variant:
+                c = p["choice"]
+                cells = (f"<td>{html.escape(level(c))}</td><td>{c['triangles']}</td><td>{c['rmse']:.4g}</td><td>{c['wall_ms']:.3f}</td>"
+                         if c else "<td colspan='4'>no swept level meets the target</td>")
+                parts.append(f"<tr><td>{html.escape(p['scene'])}</td><td>{html.escape(p['shading'])}</td>{cells}</tr>")
+            parts.append("</table>")
     if charts:
         parts.append("<h2>Charts</h2>")
         for name in ("error_vs_time", "error_vs_triangles", "stability"):
@@ -225,7 +299,7 @@ def report(doc, out, charts):
             parts.append(strip(out, ranked[0]).replace("<h4>", "<h4>best, ", 1))
     parts.append("<h2>All configurations</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>")
     for r in rows:
-        parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")
+        parts.append("<tr>" + "".join(f"<td>{fmt(r.get(c))}</td>" for c in COLUMNS) + "</tr>")
     parts.append("</table>")
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write("\n".join(parts))

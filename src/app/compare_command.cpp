@@ -12,6 +12,7 @@
 #include "app/render_command.h"
 #include "app/tool_script.h"
 #include "compare/results.h"
+#include "mesh/lod.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -21,10 +22,11 @@
 namespace shadelab {
 
 void add_compare_command(CLI::App& app, CompareArgs& a) {
-    CLI::App* cmd = app.add_subcommand("compare", "Sweep shading variants and tessellations against a reference");
+    CLI::App* cmd = app.add_subcommand("compare", "Sweep shading variants and levels (tessellations, levels of detail) against a reference");
     cmd->add_option("scenes", a.scenes, "Scene files (.json) or meshes (.obj); default: the built-in set");
     cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
-    cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels (default 8,16,32,64,128,256)");
+    cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels for primitives (default 8,16,32,64,128,256)");
+    cmd->add_option("--details", a.details, "Comma-separated shares of the authored triangles for meshes from files (default 1,1/2,...,1/64)");
     cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
     cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
@@ -98,6 +100,33 @@ std::vector<int> parse_levels(const std::string& text) {
     return out;
 }
 
+// Shares such as "1/4" or "0.25", each in (0, 1].
+std::vector<double> parse_details(const std::string& text) {
+    if (text.empty()) return default_detail_shares();
+    std::vector<double> out;
+    for (const std::string& item : split_commas(text)) {
+        double v = 0;
+        char* end = nullptr;
+        const size_t slash = item.find('/');
+        if (slash == std::string::npos) {
+            v = std::strtod(item.c_str(), &end);
+        } else {
+            const std::string num = item.substr(0, slash), den = item.substr(slash + 1);
+            const long n = std::strtol(num.c_str(), &end, 10);
+            if (*end == 0 && !num.empty()) {
+                const long d = std::strtol(den.c_str(), &end, 10);
+                v = !den.empty() && d > 0 ? double(n) / double(d) : 0;
+            }
+        }
+        if (!end || *end != 0 || item.empty() || !(v > 0 && v <= 1))
+            throw InputError("--details " + item + ": expected shares of the authored triangles in (0, 1], such as 1/4 or 0.25");
+        if (std::find(out.begin(), out.end(), v) != out.end()) throw InputError("--details " + item + ": named twice");
+        out.push_back(v);
+    }
+    if (out.empty()) throw InputError("--details " + text + ": no level given");
+    return out;
+}
+
 void parse_shard(const std::string& text, int& index, int& count) {
     index = 0, count = 1;
     if (text.empty()) return;
@@ -130,19 +159,58 @@ void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, 
     if (charts) draw_charts(out);
 }
 
-void print_recommendation(const std::vector<Recommendation>& recs, double target) {
+// "tessellation 16", "detail 1/4" or both, as the row has them.
+std::string row_level(const Row& r) {
+    std::string out = r.tessellation ? "tessellation " + std::to_string(r.tessellation) : "";
+    if (r.detail != 0) out += (out.empty() ? "" : ", ") + std::string("detail ") + share_text(r.detail);
+    return out;
+}
+
+void print_recommendation(const std::vector<Row>& rows, double target) {
     std::printf("cheapest configuration with RMSE <= %g:\n", target);
-    for (const Recommendation& r : recs) {
+    for (const Recommendation& r : recommend(rows, target)) {
         if (r.row)
-            std::printf("  %-16s %s at tessellation %d (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(),
-                        r.row->shading.c_str(), r.row->tessellation, r.row->error.rmse, r.row->wall_ms,
-                        (unsigned long long)r.row->triangles);
+            std::printf("  %-16s %s at %s (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(), r.row->shading.c_str(),
+                        row_level(*r.row).c_str(), r.row->error.rmse, r.row->wall_ms, (unsigned long long)r.row->triangles);
         else
             std::printf("  %-16s none of the swept configurations meets the target\n", r.scene.c_str());
+    }
+    // For meshes from files, the level of detail each variant needs: the question their axis answers.
+    bool header = false;
+    for (const VariantRecommendation& r : recommend_per_variant(rows, target)) {
+        if (!std::any_of(rows.begin(), rows.end(), [&](const Row& x) { return x.scene == r.scene && x.detail != 0; })) continue;
+        if (!header) std::printf("cheapest level of each variant with RMSE <= %g, for meshes from files:\n", target);
+        header = true;
+        if (r.row)
+            std::printf("  %-16s %-12s detail %s (%llu triangles, RMSE %.5f, %.3f ms/frame)\n", r.scene.c_str(), r.shading.c_str(),
+                        share_text(r.row->detail).c_str(), (unsigned long long)r.row->triangles, r.row->error.rmse, r.row->wall_ms);
+        else
+            std::printf("  %-16s %-12s no swept level meets the target\n", r.scene.c_str(), r.shading.c_str());
     }
 }
 
 std::string image_name(const std::string& scene, const std::string& what) { return "images/" + scene + "-" + what + ".png"; }
+
+// A level in image names and the progress line: "t16" for primitives, "d0.25" for meshes from files
+// (the share as a number, which a file name can hold), "t16-d0.25" for both.
+std::string level_stem(const SweepScene& scene, const Level& level) {
+    std::string out = has_primitives(scene) ? "t" + std::to_string(level.tessellation) : "";
+    if (has_files(scene)) {
+        char share[32];
+        std::snprintf(share, sizeof share, "d%.9g", level.detail);
+        out += (out.empty() ? "" : "-") + std::string(share);
+    }
+    return out;
+}
+
+// The step the light arc runs at: coarse, but not so coarse that no variant has a highlight left. The
+// first tessellation >= 16, or in a scene of meshes from files only the first detail >= 1/16; else the
+// finest step. `levels` run from coarse to fine.
+Level arc_level(const SweepScene& scene, const std::vector<Level>& levels) {
+    for (const Level& l : levels)
+        if (has_primitives(scene) ? l.tessellation >= 16 : l.detail >= 1.0 / 16) return l;
+    return levels.back();
+}
 
 // The shard a results.json came from, "i/n": false for a file without one (a merged one says "merged
 // from N"; a hand-made one may say nothing).
@@ -161,17 +229,17 @@ int run_merge(const CompareArgs& a) {
     // rather than ignored.
     const CompareArgs defaults;
     if (!a.scenes.empty() || !a.shard.empty() || !a.variants.empty() || a.shading != defaults.shading ||
-        a.tessellations != defaults.tessellations || a.size != defaults.size || a.frames != defaults.frames ||
+        a.tessellations != defaults.tessellations || a.details != defaults.details || a.size != defaults.size || a.frames != defaults.frames ||
         a.sweep_light != defaults.sweep_light || !a.device.empty())
         throw InputError("--merge joins the shards' results as they are: scenes, --shard, --shading, --variant, --tessellations, "
-                         "--size, --frames, --sweep-light and --device belong to the runs that made them");
+                         "--details, --size, --frames, --sweep-light and --device belong to the runs that made them");
     const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<Row> rows;
     nlohmann::json doc, all_rows = nlohmann::json::array();
     // Which file each configuration came from: a shard named twice, or shards of two different
     // sweeps, would otherwise be joined into one report without a word.
-    std::map<std::tuple<std::string, std::string, int>, std::string> source;
+    std::map<std::tuple<std::string, std::string, int, double>, std::string> source;
     std::string first_file;
     struct Shard { int index, count; std::string file; };
     std::vector<Shard> shards;
@@ -197,7 +265,7 @@ int run_merge(const CompareArgs& a) {
             doc = shard;
             first_file = file.string();
         }
-        for (const char* key : {"width", "height", "tessellations", "scenes", "variants"})
+        for (const char* key : {"width", "height", "tessellations", "details", "scenes", "variants"})
             if (shard.value(key, nlohmann::json()) != doc.value(key, nlohmann::json()))
                 throw InputError(file.string() + ": its " + key + " is " + shard.value(key, nlohmann::json()).dump() + ", but " +
                                  first_file + "'s is " + doc.value(key, nlohmann::json()).dump() + ": shards must come from one sweep");
@@ -213,10 +281,10 @@ int run_merge(const CompareArgs& a) {
             const nlohmann::json& j = shard["rows"][i];
             rows.push_back(row_from_json(j, file.string() + ": rows[" + std::to_string(i) + "]"));
             const Row& r = rows.back();
-            const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation), file.string());
+            const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation, r.detail), file.string());
             if (!added)
-                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at tessellation " + std::to_string(r.tessellation) +
-                                 " is also in " + it->second + " (a shard named twice?)");
+                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at " + row_level(r) + " is also in " + it->second +
+                                 " (a shard named twice?)");
             all_rows.push_back(j);
             all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
         }
@@ -243,12 +311,11 @@ int run_merge(const CompareArgs& a) {
                 throw InputError("--merge: shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing (" +
                                  std::to_string(shards.size()) + " of " + std::to_string(count) + " given): merge every shard of the sweep");
     }
-    const auto recs = recommend(rows, a.target_error);
     doc["rows"] = all_rows;
-    doc["recommendation"] = recommendation_json(recs, a.target_error);
+    doc["recommendation"] = recommendation_json(rows, a.target_error);
     doc["shard"] = "merged from " + std::to_string(a.merge.size());
     write_outputs(out, doc, rows, !a.no_charts);
-    print_recommendation(recs, a.target_error);
+    print_recommendation(rows, a.target_error);
     return 0;
 }
 
@@ -264,49 +331,46 @@ int run_compare(const CompareArgs& a) {
     settings.frames = a.frames;
     const std::vector<Variant> variants = parse_variants(a);
     const std::vector<int> levels = parse_levels(a.tessellations);
+    const std::vector<double> details = parse_details(a.details);
     settings.finest_level = *std::max_element(levels.begin(), levels.end());
     int shard = 0, shards = 1;
     parse_shard(a.shard, shard, shards);
     const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<SweepScene> scenes;
-    if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
+    if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes", details);
     for (const std::string& s : a.scenes) {
-        SweepScene scene = load_sweep_scene(s);
+        SweepScene scene = load_sweep_scene(s, details);
         // Rows and images are keyed by the scene's name, its file's stem, as they are by a variant's.
         if (std::any_of(scenes.begin(), scenes.end(), [&](const SweepScene& e) { return e.name == scene.name; }))
             throw InputError(s + ": named " + scene.name + " as an earlier scene is (scenes are told apart by file name)");
         scenes.push_back(std::move(scene));
     }
 
-    // A mesh is split (level / 8)^2 ways a triangle, and drawn for a scene without an analytic form at the
-    // reference factor times the finest level: a dense OBJ at the default levels would fill the memory
-    // (or hang in the split) after the other scenes had been swept, so it is refused before any.
-    for (const SweepScene& scene : scenes) {
-        const int finest = analytic(scene) ? settings.finest_level : settings.finest_level * settings.reference_factor;
-        try {
-            check_split(scene, finest);
-        } catch (const InputError& e) {
-            throw InputError(std::string(e.what()) + (analytic(scene) ? "" : " (its reference, at " + std::to_string(settings.reference_factor) +
-                                                                              " times the finest level)") +
-                             ": sweep coarser --tessellations");
-        }
-    }
-
     // Every configuration in a fixed order, so that shards agree on who runs what.
-    struct Config { size_t scene, variant; int level; };
+    struct Config { size_t scene, variant; Level level; };
     std::vector<Config> configs;
-    for (size_t s = 0; s < scenes.size(); ++s)
+    std::vector<std::vector<Level>> scene_levels;
+    for (size_t s = 0; s < scenes.size(); ++s) {
+        std::vector<double> skipped;
+        scene_levels.push_back(sweep_levels(scenes[s], levels, details, &skipped));
+        for (double d : skipped) {
+            std::string why;
+            for (const auto& chain : scenes[s].chains)
+                if (chain && !chain->stall.empty()) why = chain->stall;
+            std::fprintf(stderr, "shadelab: %s: no level at detail %s (%s)\n", scenes[s].source.c_str(), share_text(d).c_str(), why.c_str());
+        }
         for (size_t v = 0; v < variants.size(); ++v)
-            for (int level : levels) configs.push_back({s, v, level});
+            for (const Level& level : scene_levels[s]) configs.push_back({s, v, level});
+    }
     std::vector<Config> mine;
     for (size_t c = 0; c < configs.size(); ++c)
         if (int(c % size_t(shards)) == shard) mine.push_back(configs[c]);
-    bool stability = a.sweep_light > 0 && shard == 0;
+    bool stability = a.sweep_light > 0 && shard == 0 && !scene_levels.front().empty();
     if (stability) {
         // The arc turns the first light of the first scene, which must be a point light.
-        const PreparedScene first = prepare_at_level(scenes.front(), 8);
-        if (first.scene.lights.empty() || first.scene.lights[0].type != LightType::Point) {
+        const Scene& first = scenes.front().scene;
+        if (first.lights.empty() || first.lights[0].type != LightType::Point) {
             std::fprintf(stderr, "shadelab: no light arc: the first light of %s is not a point light\n", scenes.front().source.c_str());
             stability = false;
         }
@@ -326,7 +390,7 @@ int run_compare(const CompareArgs& a) {
         for (const Config& c : mine) {
             const SweepScene& scene = scenes[c.scene];
             const Variant& variant = variants[c.variant];
-            const std::string label = scene.name + " " + variant.name + " t" + std::to_string(c.level);
+            const std::string label = scene.name + " " + variant.name + " " + level_stem(scene, c.level);
             progress(a.quiet, done, total, label);
             const std::string model = variant.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
             auto it = cache.find({c.scene, model});
@@ -338,7 +402,7 @@ int run_compare(const CompareArgs& a) {
             }
             Shot shot;
             Row row = measure(ctx, scene, variant, c.level, it->second, settings, shot);
-            const std::string stem = variant.name + "-t" + std::to_string(c.level);
+            const std::string stem = variant.name + "-" + level_stem(scene, c.level);
             write_png(out / image_name(scene.name, stem), shot.color, Encoding::Linear);
             write_png(out / image_name(scene.name, stem + "-heat"),
                       heat_map(shot.color, shot.coverage, it->second.shot.color, it->second.shot.coverage), Encoding::Linear);
@@ -353,15 +417,13 @@ int run_compare(const CompareArgs& a) {
         if (stability) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
-            // Coarse, but not so coarse that no variant has a highlight left: the first level >= 16.
-            int level = *std::max_element(levels.begin(), levels.end());
-            for (int l : levels)
-                if (l >= 16) level = std::min(level, l);
-            progress(a.quiet, done, total, "light arc " + scene.name + " t" + std::to_string(level));
+            const Level level = arc_level(scene, scene_levels.front());
+            progress(a.quiet, done, total, "light arc " + scene.name + " " + level_stem(scene, level));
             for (const StabilitySeries& s : light_sweep(ctx, scene, variants, level, a.sweep_light, 120.0, settings)) {
                 nlohmann::json j = stability_json(s);
                 j["scene"] = scene.name;
-                j["tessellation"] = level;
+                j["tessellation"] = has_primitives(scene) ? nlohmann::json(level.tessellation) : nlohmann::json(nullptr);
+                j["detail"] = has_files(scene) ? nlohmann::json(level.detail) : nlohmann::json(nullptr);
                 stability_doc.push_back(j);
             }
             ++done;
@@ -369,7 +431,6 @@ int run_compare(const CompareArgs& a) {
         progress(a.quiet, done, total, "done");
     }
 
-    const auto recs = recommend(rows, a.target_error);
     // What the sweep was, for --merge to hold its shards to: each scene's source and each variant's name.
     nlohmann::json scene_names = nlohmann::json::array(), variant_names = nlohmann::json::array();
     for (const SweepScene& scene : scenes) scene_names.push_back(scene.source);
@@ -379,15 +440,16 @@ int run_compare(const CompareArgs& a) {
                           {"height", settings.height},
                           {"frames", settings.frames},
                           {"tessellations", levels},
+                          {"details", details},
                           {"scenes", scene_names},
                           {"variants", variant_names},
                           {"shard", std::to_string(shard) + "/" + std::to_string(shards)},
                           {"references", references},
                           {"rows", row_docs},
                           {"stability", stability_doc},
-                          {"recommendation", recommendation_json(recs, a.target_error)}};
+                          {"recommendation", recommendation_json(rows, a.target_error)}};
     write_outputs(out, doc, rows, !a.no_charts);
-    print_recommendation(recs, a.target_error);
+    print_recommendation(rows, a.target_error);
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;

@@ -1,4 +1,5 @@
-// `shadelab compare`: a sweep of scenes x shading variants x tessellation levels against a reference,
+// `shadelab compare`: a sweep of scenes x shading variants x levels (tessellations of primitives, levels
+// of detail of meshes from files) against a reference,
 // written as CSV, JSON, images, charts and an HTML report.
 #pragma once
 #include <string>
@@ -12,6 +13,7 @@ struct CompareArgs {
     std::vector<std::string> scenes;  // empty: the built-in set
     std::string shading = "flat,gouraud,phong,blinn-phong";
     std::string tessellations;        // empty: 6 levels from 8 to 256
+    std::string details;              // empty: 1, 1/2, ... 1/64
     std::string size = "256x256";
     int frames = 5;
     std::string out = "compare-out";

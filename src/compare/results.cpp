@@ -1,6 +1,8 @@
 #include "compare/results.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <fstream>
 #include <map>
 
@@ -9,10 +11,25 @@
 
 namespace shadelab {
 
+namespace {
+
+// A level's number, or null where the scene has nothing on that axis (Row's 0).
+nlohmann::json or_null(double v) { return v != 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json or_null(int v) { return v != 0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+template <class T>
+T from_or_null(const nlohmann::json& j, const char* key) {
+    return j.contains(key) && !j.at(key).is_null() ? j.at(key).get<T>() : T(0);
+}
+
+} // namespace
+
 nlohmann::json row_json(const Row& r) {
     return {{"scene", r.scene},
             {"shading", r.shading},
-            {"tessellation", r.tessellation},
+            {"tessellation", or_null(r.tessellation)},
+            {"detail", or_null(r.detail)},
+            {"geometric_error_px", r.detail != 0 ? nlohmann::json(r.geometric_error_px) : nlohmann::json(nullptr)},
             {"triangles", r.triangles},
             {"vertex_bytes", r.vertex_bytes},
             {"index_bytes", r.index_bytes},
@@ -39,7 +56,10 @@ Row row_from_json(const nlohmann::json& j, const std::string& where) {
         Row r;
         r.scene = j.at("scene").get<std::string>();
         r.shading = j.at("shading").get<std::string>();
-        r.tessellation = j.at("tessellation").get<int>();
+        r.tessellation = from_or_null<int>(j, "tessellation");
+        r.detail = from_or_null<double>(j, "detail");
+        r.geometric_error_px = from_or_null<double>(j, "geometric_error_px");
+        if (r.tessellation == 0 && r.detail == 0) throw InputError(where + ": neither a tessellation nor a detail");
         r.triangles = j.at("triangles").get<uint64_t>();
         r.vertex_bytes = j.at("vertex_bytes").get<uint64_t>();
         r.index_bytes = j.at("index_bytes").get<uint64_t>();
@@ -79,14 +99,20 @@ nlohmann::json stability_json(const StabilitySeries& s) {
 
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
     std::string out =
-        "scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,"
-        "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference,"
+        "scene,shading,tessellation,detail,geometric_error_px,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,"
+        "psnr,max_err,p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference,"
         "nonfinite_pixels\n";
-    char buf[512];
+    char buf[640];
     for (const Row& r : rows) {
-        std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s,%lld\n",
-                      r.scene.c_str(), r.shading.c_str(), r.tessellation, (unsigned long long)r.triangles, r.wall_ms, r.gpu_ms,
-                      (unsigned long long)r.vertex_invocations, (unsigned long long)r.fragment_invocations, r.error.rmse,
+        // A scene without primitives has no tessellation, one without meshes from files no detail: empty.
+        char tessellation[16] = "", detail[32] = "", error_px[32] = "";
+        if (r.tessellation) std::snprintf(tessellation, sizeof tessellation, "%d", r.tessellation);
+        if (r.detail != 0) std::snprintf(detail, sizeof detail, "%.9g", r.detail);
+        if (r.detail != 0) std::snprintf(error_px, sizeof error_px, "%.4g", r.geometric_error_px);
+        std::snprintf(buf, sizeof buf,
+                      "%s,%s,%s,%s,%s,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s,%lld\n",
+                      r.scene.c_str(), r.shading.c_str(), tessellation, detail, error_px, (unsigned long long)r.triangles, r.wall_ms,
+                      r.gpu_ms, (unsigned long long)r.vertex_invocations, (unsigned long long)r.fragment_invocations, r.error.rmse,
                       r.error.psnr, r.error.max_err, r.error.p99_err, r.error.over_2, r.error.over_8, r.peak_err, r.centroid_px,
                       (long long)r.error.coverage_mismatch, (long long)r.error.compared, (unsigned long long)r.vertex_bytes,
                       (unsigned long long)r.index_bytes, r.reference.c_str(), (long long)r.error.nonfinite);
@@ -115,17 +141,45 @@ std::vector<Recommendation> recommend(const std::vector<Row>& rows, double targe
     return out;
 }
 
-nlohmann::json recommendation_json(const std::vector<Recommendation>& recs, double target) {
+std::vector<VariantRecommendation> recommend_per_variant(const std::vector<Row>& rows, double target) {
+    std::vector<std::string> shadings;
+    for (const Row& r : rows)
+        if (std::find(shadings.begin(), shadings.end(), r.shading) == shadings.end()) shadings.push_back(r.shading);
+    std::vector<VariantRecommendation> out;
+    for (const std::string& shading : shadings) {
+        std::vector<Row> own;
+        std::copy_if(rows.begin(), rows.end(), std::back_inserter(own), [&](const Row& r) { return r.shading == shading; });
+        for (Recommendation& r : recommend(own, target)) out.push_back({r.scene, shading, std::move(r.row)});
+    }
+    std::stable_sort(out.begin(), out.end(), [&](const VariantRecommendation& a, const VariantRecommendation& b) {
+        const auto first = [&](const std::string& scene) {
+            return std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.scene == scene; }) - rows.begin();
+        };
+        return first(a.scene) < first(b.scene);
+    });
+    return out;
+}
+
+namespace {
+
+nlohmann::json choice_json(const std::optional<Row>& row) {
+    if (!row) return nullptr;
+    return {{"shading", row->shading},          {"tessellation", or_null(row->tessellation)},
+            {"detail", or_null(row->detail)},    {"rmse", row->error.rmse},
+            {"wall_ms", row->wall_ms},           {"triangles", row->triangles}};
+}
+
+} // namespace
+
+nlohmann::json recommendation_json(const std::vector<Row>& rows, double target) {
     nlohmann::json j = {{"target_rmse", target}, {"rule", "per scene, the least wall_ms (then invocations) with rmse <= target and no NaN or Inf pixel"}};
     nlohmann::json scenes = nlohmann::json::object();
-    for (const Recommendation& r : recs)
-        scenes[r.scene] = r.row ? nlohmann::json{{"shading", r.row->shading},
-                                                 {"tessellation", r.row->tessellation},
-                                                 {"rmse", r.row->error.rmse},
-                                                 {"wall_ms", r.row->wall_ms},
-                                                 {"triangles", r.row->triangles}}
-                                : nlohmann::json(nullptr);
+    for (const Recommendation& r : recommend(rows, target)) scenes[r.scene] = choice_json(r.row);
     j["scenes"] = scenes;
+    nlohmann::json per_variant = nlohmann::json::array();
+    for (const VariantRecommendation& r : recommend_per_variant(rows, target))
+        per_variant.push_back({{"scene", r.scene}, {"shading", r.shading}, {"choice", choice_json(r.row)}});
+    j["per_variant"] = per_variant;
     return j;
 }
 

@@ -27,6 +27,16 @@ struct Recommendation {
     std::optional<Row> row;
 };
 std::vector<Recommendation> recommend(const std::vector<Row>& rows, double target);
-nlohmann::json recommendation_json(const std::vector<Recommendation>& recs, double target);
+
+// Per scene and variant, by the same rule among that variant's rows alone: the tessellation, or the level
+// of detail, each variant needs. In the order of the scenes' first rows, then of the variants'.
+struct VariantRecommendation {
+    std::string scene, shading;
+    std::optional<Row> row;
+};
+std::vector<VariantRecommendation> recommend_per_variant(const std::vector<Row>& rows, double target);
+
+// Both, with the target and the rule, as results.json's "recommendation".
+nlohmann::json recommendation_json(const std::vector<Row>& rows, double target);
 
 } // namespace shadelab

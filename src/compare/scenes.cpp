@@ -1,12 +1,15 @@
 #include "compare/scenes.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <map>
 
 #include "compare/reference.h"
 #include "mesh/normals.h"
+#include "mesh/obj.h"
 #include "mesh/primitives.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -15,42 +18,22 @@
 namespace shadelab {
 namespace {
 
-// The OBJ of the built-in set: an icosahedron without normals, so that the reader averages them and
-// the smooth shading of 20 flat faces is all interpolation.
-constexpr const char* kIcosahedronObj = R"(# icosahedron of radius 1, counter-clockwise faces, no normals
-v -0.525731 0.850651 0
-v 0.525731 0.850651 0
-v -0.525731 -0.850651 0
-v 0.525731 -0.850651 0
-v 0 -0.525731 0.850651
-v 0 0.525731 0.850651
-v 0 -0.525731 -0.850651
-v 0 0.525731 -0.850651
-v 0.850651 0 -0.525731
-v 0.850651 0 0.525731
-v -0.850651 0 -0.525731
-v -0.850651 0 0.525731
-f 1 12 6
-f 1 6 2
-f 1 2 8
-f 1 8 11
-f 1 11 12
-f 2 6 10
-f 6 12 5
-f 12 11 3
-f 11 8 7
-f 8 2 9
-f 4 10 5
-f 4 5 3
-f 4 3 7
-f 4 7 9
-f 4 9 10
-f 5 10 6
-f 3 5 12
-f 7 3 11
-f 9 7 8
-f 10 9 2
-)";
+// The OBJ of the built-in set: an icosphere of 1280 triangles without normals, so that the reader averages
+// them, and its level of detail runs from 1280 triangles down to 20.
+std::string icosphere_obj() {
+    const Mesh m = make_icosphere(3);
+    std::string text = "# icosphere of radius 1 (1280 triangles), counter-clockwise faces, no normals\n";
+    char line[96];
+    for (const glm::vec3& p : m.positions) {
+        std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
+        text += line;
+    }
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        std::snprintf(line, sizeof line, "f %u %u %u\n", m.indices[t] + 1, m.indices[t + 1] + 1, m.indices[t + 2] + 1);
+        text += line;
+    }
+    return text;
+}
 
 struct Builtin {
     const char* name;
@@ -86,31 +69,47 @@ int k_of(int level) { return std::max(1, level / 8); }
 
 } // namespace
 
-std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir) {
+namespace {
+
+// Reads every mesh from a file in `scene` once and simplifies it to each share of `details`.
+void make_chains(SweepScene& scene, std::vector<double> details) {
+    std::sort(details.begin(), details.end(), std::greater<>());
+    if (details.empty() || details.front() != 1.0) details.insert(details.begin(), 1.0);  // the reference
+    for (const Object& o : scene.scene.objects)
+        scene.chains.push_back(o.mesh.primitive == Primitive::File ? std::make_shared<const LodChain>(build_lod_chain(load_obj(o.mesh.file), details))
+                                                                   : nullptr);
+}
+
+// An OBJ given alone as a scene: framed as `render` frames it.
+Scene framed_obj(const std::filesystem::path& obj) { return prepare_obj(obj).scene; }
+
+} // namespace
+
+std::vector<SweepScene> builtin_scenes(const std::filesystem::path& work_dir, const std::vector<double>& details) {
     std::vector<SweepScene> out;
     for (const Builtin& b : kBuiltins)
-        out.push_back({b.name, parse_scene(b.json, std::string(b.name) + ".json", "."), {}, b.purpose, {}});
+        out.push_back({b.name, parse_scene(b.json, std::string(b.name) + ".json", "."), b.purpose, {}, {}});
     std::filesystem::create_directories(work_dir);
-    const std::filesystem::path obj = work_dir / "icosahedron.obj";
-    write_file(obj, kIcosahedronObj);
+    const std::filesystem::path obj = work_dir / "icosphere.obj";
+    write_file(obj, icosphere_obj());
     SweepScene s;
-    s.name = "obj-icosahedron";
-    s.obj = obj;
-    s.purpose = "an OBJ mesh (an icosahedron with averaged normals): no analytic form, so the reference is phong, finer";
+    s.name = "obj-icosphere";
+    s.scene = framed_obj(obj);
+    s.purpose = "an OBJ mesh without normals (an icosphere of 1280 triangles): its axis is its level of detail, its reference the mesh as authored";
     out.push_back(s);
-    for (SweepScene& scene : out) scene.source = "built-in scene " + scene.name;
+    for (SweepScene& scene : out) {
+        scene.source = "built-in scene " + scene.name;
+        make_chains(scene, details);
+    }
     return out;
 }
 
-SweepScene load_sweep_scene(const std::string& path) {
+SweepScene load_sweep_scene(const std::string& path, const std::vector<double>& details) {
     const std::filesystem::path p(path);
     SweepScene s;
     for (char c : p.stem().string()) s.name += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") {
-        prepare_obj(p);  // reads it once here, so that a bad file fails before the sweep starts
-        s.obj = p;
+    if (is_obj_path(p)) {
+        s.scene = framed_obj(p);
     } else {
         s.scene = load_scene(p);
         // Nothing drawn is nothing compared: every configuration would "meet" any target.
@@ -118,6 +117,12 @@ SweepScene load_sweep_scene(const std::string& path) {
     }
     s.purpose = "user scene " + path;
     s.source = path;
+    try {
+        make_chains(s, details);
+    } catch (const InputError& e) {
+        if (is_obj_path(p)) throw;
+        throw InputError(path + ": " + e.what());
+    }
     return s;
 }
 
@@ -142,26 +147,52 @@ void require_split(const Mesh& mesh, int k) {
                      std::to_string(static_cast<long long>(kMaxMeshVertices)));
 }
 
-// The objects prepare_at_level splits: cubes and OBJ meshes.
-bool is_split(const SweepScene& s, size_t object) {
-    if (!s.obj.empty()) return true;
-    const Primitive p = s.scene.objects[object].mesh.primitive;
-    return p == Primitive::Cube || p == Primitive::File;
-}
-
 } // namespace
 
-void check_split(const SweepScene& scene, int level) {
-    if (k_of(level) <= 1) return;
-    const PreparedScene coarse = prepare_at_level(scene, 8);  // nothing split yet
-    for (size_t i = 0; i < coarse.objects.size(); ++i) {
-        if (!is_split(scene, i)) continue;
-        try {
-            require_split(coarse.objects[i].mesh, k_of(level));
-        } catch (const InputError& e) {
-            throw InputError(scene.source + " at tessellation " + std::to_string(level) + ": " + e.what());
+bool has_primitives(const SweepScene& s) {
+    return std::any_of(s.scene.objects.begin(), s.scene.objects.end(), [](const Object& o) { return o.mesh.primitive != Primitive::File; });
+}
+
+bool has_files(const SweepScene& s) {
+    return std::any_of(s.scene.objects.begin(), s.scene.objects.end(), [](const Object& o) { return o.mesh.primitive == Primitive::File; });
+}
+
+std::vector<Level> sweep_levels(const SweepScene& scene, std::vector<int> tessellations, std::vector<double> details,
+                                std::vector<double>* skipped) {
+    std::sort(tessellations.begin(), tessellations.end());
+    std::sort(details.begin(), details.end());
+    if (has_files(scene)) {
+        // A share that the simplifier stopped short of is no step: its chain has no such level.
+        std::vector<double> reached;
+        for (double d : details) {
+            const bool everywhere = std::all_of(scene.chains.begin(), scene.chains.end(), [d](const std::shared_ptr<const LodChain>& c) {
+                return !c || std::any_of(c->levels.begin(), c->levels.end(), [d](const LodLevel& l) { return l.share == d; });
+            });
+            if (everywhere)
+                reached.push_back(d);
+            else if (skipped)
+                skipped->push_back(d);
         }
+        details = std::move(reached);
     }
+    std::vector<Level> out;
+    if (!has_files(scene)) {
+        for (int t : tessellations) out.push_back({t, 1.0});
+    } else if (!has_primitives(scene)) {
+        for (double d : details) out.push_back({tessellations.empty() ? 8 : tessellations.back(), d});
+    } else if (!tessellations.empty() && !details.empty()) {
+        const size_t n = std::max(tessellations.size(), details.size());
+        for (size_t i = 0; i < n; ++i)
+            out.push_back({tessellations[std::min(i, tessellations.size() - 1)], details[std::min(i, details.size() - 1)]});
+    }
+    return out;
+}
+
+std::string level_text(const SweepScene& scene, const Level& level) {
+    std::string out;
+    if (has_primitives(scene)) out = "tessellation " + std::to_string(level.tessellation);
+    if (has_files(scene)) out += (out.empty() ? "" : ", ") + std::string("detail ") + share_text(level.detail);
+    return out;
 }
 
 Mesh subdivide(const Mesh& mesh, int k) {
@@ -193,35 +224,37 @@ Mesh subdivide(const Mesh& mesh, int k) {
     return out;
 }
 
-PreparedScene prepare_at_level(const SweepScene& s, int level) {
-    if (!s.obj.empty()) {
-        PreparedScene p = prepare_obj(s.obj);
-        for (PreparedObject& o : p.objects) o.mesh = subdivide(o.mesh, k_of(level));
-        return p;
-    }
+PreparedScene prepare_at_level(const SweepScene& s, const Level& level, int view_height) {
     Scene scene = s.scene;
     for (Object& o : scene.objects) {
         MeshSpec& m = o.mesh;
-        m.segments = std::max(3, level);
-        m.rings = std::max(m.primitive == Primitive::Torus ? 3 : 2, level / 2);
+        if (m.primitive == Primitive::File) {
+            m.detail = level.detail;
+            m.auto_detail = false;
+            continue;
+        }
+        m.auto_tessellation = false;
+        m.segments = std::max(3, level.tessellation);
+        m.rings = std::max(m.primitive == Primitive::Torus ? 3 : 2, level.tessellation / 2);
         if (m.primitive == Primitive::Icosphere)
-            m.subdivisions = std::clamp(int(std::lround(std::log2(std::max(1.0, level / 8.0)))) + 1, 0, 6);
-        if (m.primitive == Primitive::Plane) m.subdivisions = k_of(level);
+            m.subdivisions = std::clamp(int(std::lround(std::log2(std::max(1.0, level.tessellation / 8.0)))) + 1, 0, 6);
+        if (m.primitive == Primitive::Plane) m.subdivisions = k_of(level.tessellation);
     }
-    PreparedScene p = prepare_scene(scene);
+    PrepareOptions options;
+    options.chains = s.chains;
+    options.view_height = view_height;
+    PreparedScene p = prepare_scene(scene, options);
     for (size_t i = 0; i < p.objects.size(); ++i) {
-        if (!is_split(s, i)) continue;
         const Object& o = scene.objects[i];
+        if (o.mesh.primitive != Primitive::Cube) continue;
         Mesh& mesh = p.objects[i].mesh;
-        mesh = subdivide(mesh, k_of(level));
-        // A cube's averaged normals belong to the split mesh, as a finely built cube would have them; an
-        // OBJ's stay interpolated from its own vertices (averaging the split, flat faces would undo them).
-        if (o.mesh.primitive == Primitive::Cube && o.normals != NormalMode::Mesh)
-            compute_vertex_normals(mesh, o.normals, o.crease_angle);
+        mesh = subdivide(mesh, k_of(level.tessellation));
+        // A cube's averaged normals belong to the split mesh, as a finely built cube would have them.
+        if (o.normals != NormalMode::Mesh) compute_vertex_normals(mesh, o.normals, o.crease_angle);
     }
     return p;
 }
 
-bool analytic(const SweepScene& s) { return s.obj.empty() && has_analytic_form(s.scene); }
+bool analytic(const SweepScene& s) { return has_analytic_form(s.scene); }
 
 } // namespace shadelab

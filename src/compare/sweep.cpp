@@ -1,5 +1,6 @@
 #include "compare/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compare/reference.h"
@@ -51,11 +52,26 @@ Variant reference_model(const Variant& v) {
     return m;
 }
 
+// Where a scene without an analytic form is drawn for its reference: its primitives at the reference
+// factor times the finest tessellation, its meshes from files as authored.
+Level reference_level(const SweepSettings& s) { return {s.finest_level * s.reference_factor, 1.0}; }
+
+// How a scene's reference is drawn, in words (no commas: it is a CSV field): "analytic ray-cast",
+// "phong as authored" (meshes from files alone), "phong at tessellation 1024" (primitives alone), or
+// "phong at tessellation 1024 with meshes from files as authored".
+std::string reference_kind(const SweepScene& scene, const Variant& model, const SweepSettings& s) {
+    if (analytic(scene)) return "analytic ray-cast";
+    std::string kind = model.name;
+    if (has_primitives(scene)) kind += " at tessellation " + std::to_string(reference_level(s).tessellation);
+    if (has_files(scene)) kind += has_primitives(scene) ? " with meshes from files as authored" : " as authored";
+    return kind;
+}
+
 // What a variant's reference is called in a message: "analytic phong reference", or "phong reference
-// at tessellation 32" for a mesh without an analytic form (drawn finer by the reference factor).
+// at tessellation 1024" / "phong reference as authored" for a scene without an analytic form.
 std::string reference_name(const SweepScene& scene, const Variant& model, const SweepSettings& s) {
     if (analytic(scene)) return "analytic " + model.name + " reference";
-    return model.name + " reference at tessellation " + std::to_string(s.finest_level * s.reference_factor);
+    return model.name + " reference" + reference_kind(scene, model, s).substr(model.name.size());
 }
 
 // Runs `work`. An InputError or EnvironmentError from it (a mesh past the device's largest
@@ -78,21 +94,19 @@ auto labelled(const std::string& where, Work&& work) -> decltype(work()) {
 struct ReferenceDraw {
     PreparedScene scene;
     RenderOptions ids, specular;  // the colour with the ID attachment, and the specular term alone
-    std::string kind;             // for the results: "analytic ray-cast", or "phong at tessellation 1024"
+    std::string kind;             // for the results: reference_kind
 };
 
 ReferenceDraw reference_draw(const SweepScene& scene, const Variant& model, const SweepSettings& s) {
     ReferenceDraw d{{}, options_for(model, s, true, SHADELAB_TERM_ALL), options_for(model, s, false, SHADELAB_TERM_SPECULAR), {}};
     if (analytic(scene)) {
-        d.scene = reference_scene(prepare_at_level(scene, 8));
+        d.scene = reference_scene(prepare_at_level(scene, {8, 1.0}));
         d.ids = reference_options(d.ids, model.shading);
         d.specular = reference_options(d.specular, model.shading);
-        d.kind = "analytic ray-cast";
     } else {
-        const int level = s.finest_level * s.reference_factor;
-        d.scene = prepare_at_level(scene, level);
-        d.kind = model.name + " at tessellation " + std::to_string(level);
+        d.scene = prepare_at_level(scene, reference_level(s), int(s.height));
     }
+    d.kind = reference_kind(scene, model, s);
     return d;
 }
 
@@ -104,15 +118,20 @@ Reference reference_of(Context& ctx, const SweepScene& scene, const Variant& mod
     return ref;
 }
 
-Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, const Level& level, const Reference& reference,
                 const SweepSettings& s, Shot& shot) {
-    const PreparedScene prepared = prepare_at_level(scene, level);
+    const PreparedScene prepared = prepare_at_level(scene, level, int(s.height));
     Row row;
     row.scene = scene.name;
     row.shading = variant.name;
-    row.tessellation = level;
+    row.tessellation = has_primitives(scene) ? level.tessellation : 0;
+    row.detail = has_files(scene) ? level.detail : 0;
     row.reference = reference.kind;
-    for (const PreparedObject& o : prepared.objects) row.triangles += o.mesh.triangle_count();
+    for (size_t i = 0; i < prepared.objects.size(); ++i) {
+        row.triangles += prepared.objects[i].mesh.triangle_count();
+        if (prepared.scene.objects[i].mesh.primitive == Primitive::File)
+            row.geometric_error_px = std::max(row.geometric_error_px, prepared.objects[i].detail.error_px);
+    }
 
     // Speed: without the ID attachment, which would add to the variant's own cost, and into the target
     // a frame for the screen has (read back from nothing).
@@ -151,9 +170,9 @@ Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& v
     return labelled(scene.source + ", the " + reference_name(scene, model, s), [&] { return reference_of(ctx, scene, model, s); });
 }
 
-Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, const Level& level, const Reference& reference,
             const SweepSettings& s, Shot& shot) {
-    return labelled(scene.source + ", " + variant.name + " at tessellation " + std::to_string(level),
+    return labelled(scene.source + ", " + variant.name + " at " + level_text(scene, level),
                     [&] { return measure_one(ctx, scene, variant, level, reference, s, shot); });
 }
 
@@ -222,7 +241,7 @@ StabilitySeries summarise(const std::string& name, const std::vector<double>& an
 
 // `prepared` is `scene` at `level`. An error names the series that failed: its reference's level, or
 // the variant's.
-std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, const PreparedScene& prepared, int level,
+std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, const PreparedScene& prepared, const Level& level,
                                        const std::vector<Variant>& variants, int steps, double arc_deg, const SweepSettings& s) {
     const glm::dvec3 eye = prepared.scene.camera.eye, p0 = prepared.scene.lights[0].position;
     std::vector<double> angles;
@@ -245,7 +264,7 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
             });
             out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
         }
-        const auto h = labelled(scene.source + ", the light arc, " + v.name + " at tessellation " + std::to_string(level), [&] {
+        const auto h = labelled(scene.source + ", the light arc, " + v.name + " at " + level_text(scene, level), [&] {
             return highlights_along(ctx, prepared, options_for(v, s, true, SHADELAB_TERM_ALL),
                                     options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions);
         });
@@ -256,9 +275,9 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
 
 } // namespace
 
-std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
+std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, const Level& level,
                                          int steps, double arc_deg, const SweepSettings& s) {
-    const PreparedScene prepared = prepare_at_level(scene, level);
+    const PreparedScene prepared = prepare_at_level(scene, level, int(s.height));
     if (prepared.scene.lights.empty() || prepared.scene.lights[0].type != LightType::Point)
         throw InputError(scene.source + ": --sweep-light needs a point light first in the scene");
     return light_arc(ctx, scene, prepared, level, variants, steps, arc_deg, s);

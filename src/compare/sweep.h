@@ -22,7 +22,9 @@ struct Variant {
 struct SweepSettings {
     uint32_t width = 256, height = 256;
     int frames = 5;              // timed frames, after one untimed warm-up frame
-    int reference_factor = 4;    // meshes without an analytic form: phong at this many times the finest level
+    // Primitives in a scene without an analytic form: drawn for the reference at this many times the
+    // finest tessellation swept (meshes from files: as authored).
+    int reference_factor = 4;
     int finest_level = 256;
 };
 
@@ -37,12 +39,14 @@ struct Shot {
 // The reference of one scene for one lighting model (Phong's R or Blinn's H), made once and reused.
 struct Reference {
     Shot shot;
-    std::string kind;  // "analytic ray-cast" or "phong at tessellation N"
+    std::string kind;  // "analytic ray-cast", "phong as authored", "phong at tessellation N", ...
 };
 
 struct Row {
     std::string scene, shading;
-    int tessellation = 0;
+    int tessellation = 0;     // of the scene's primitives; 0 in a scene without any
+    double detail = 0;        // the share of authored triangles of its meshes from files; 0 in a scene without any
+    double geometric_error_px = 0;  // the largest of its meshes from files' (mesh/lod.h), in pixels of this image
     uint64_t triangles = 0, vertex_bytes = 0, index_bytes = 0;
     double wall_ms = 0, gpu_ms = 0;
     uint64_t vertex_invocations = 0, fragment_invocations = 0;
@@ -55,11 +59,11 @@ struct Row {
 Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& settings);
 
 // Measures one configuration; `shot` receives the variant's pictures.
-Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
+Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, const Level& level, const Reference& reference,
             const SweepSettings& settings, Shot& shot);
 
 // The light-arc sweep: the scene's first light rotated about the world Y axis through the eye,
-// from -arc/2 to +arc/2 degrees in `steps` steps, over the mesh at `level`.
+// from -arc/2 to +arc/2 degrees in `steps` steps, over the scene at `level`.
 struct StabilitySeries {
     std::string shading;
     std::vector<double> angle_deg, peak, centroid_x, centroid_y;  // per step; centroid NaN where no highlight
@@ -69,7 +73,7 @@ struct StabilitySeries {
                                  // popping, not the steady motion that follows the light
     double mean_centroid_err_px = 0;  // over the steps where both have a highlight
 };
-std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, int level,
+std::vector<StabilitySeries> light_sweep(Context& ctx, const SweepScene& scene, const std::vector<Variant>& variants, const Level& level,
                                          int steps, double arc_deg, const SweepSettings& settings);
 
 } // namespace shadelab
