@@ -75,3 +75,7 @@ cli_test(bench_shading_twice 2 "--shading flat: named twice" bench --groups floo
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli
                      PASS_REGULAR_EXPRESSION "render, spawn to exit +median.*render, spawn to PNG written +median.*vulkaninfo --summary +median")
+# README.md and docs/*.md: every relative link names a file that exists and every #anchor a heading,
+# and the README's layout names each folder of the top level and of src/, and only those.
+add_test(NAME cli.doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.doc_links PROPERTIES LABELS cli)
