@@ -79,3 +79,7 @@ set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TES
 # and the README's layout names each folder of the top level and of src/, and only those.
 add_test(NAME cli.doc_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.doc_links PROPERTIES LABELS cli)
+# Each command's --help and its page under docs/ agree, both ways: every option --help lists is in the
+# page's Options table, and every option the table or the synopsis names is in --help.
+add_test(NAME cli.doc_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_options.py $<TARGET_FILE:shadelab> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.doc_options PROPERTIES LABELS cli)
