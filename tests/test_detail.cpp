@@ -7,6 +7,7 @@
 
 #include "gpu_test_env.h"
 #include "image/metrics.h"
+#include "mesh/obj.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 
@@ -84,19 +85,26 @@ TEST_F(GpuTest, AutoDetailKeepsTheSilhouetteWithinItsErrorBound) {
     EXPECT_GT(double(coarsest_differ), max_error_px * double(edge));
 }
 
+// Without a chain (render) the levels are simplified from the coarsest up until one is within the
+// bound; with one (compare, the viewer) the level is chosen from it. Both choose the same level.
 TEST_F(GpuTest, AutoDetailIsCoarserForASmallerImage) {
     if (!std::filesystem::exists(kBunny)) GTEST_SKIP() << kBunny << " is missing (Debian's glmark2-data)";
     const Scene scene = bunny_scene(R"("auto")");
-    PrepareOptions options;
-    options.view_height = 64;
-    const PreparedScene small = prepare_scene(scene, options);
-    options.view_height = 2048;
-    options.chains = chains_of(small);  // the same chain, chosen from again
-    const PreparedScene large = prepare_scene(scene, options);
-    EXPECT_EQ(large.objects[0].lod, small.objects[0].lod);
-    EXPECT_LE(8 * small.objects[0].mesh.triangle_count(), large.objects[0].mesh.triangle_count());
-    EXPECT_LE(small.objects[0].detail.error_px, 0.5);
-    EXPECT_LE(large.objects[0].detail.error_px, 0.5);
+    const auto chain = std::make_shared<const LodChain>(build_lod_chain(load_obj(kBunny)));
+    std::vector<size_t> triangles;
+    for (int height : {64, 2048}) {
+        PrepareOptions options;
+        options.view_height = height;
+        const PreparedScene lazy = prepare_scene(scene, options);
+        options.chains = {chain};
+        const PreparedScene chosen = prepare_scene(scene, options);
+        EXPECT_EQ(chosen.objects[0].lod, chain);
+        EXPECT_EQ(lazy.objects[0].detail.share, chosen.objects[0].detail.share) << height;
+        EXPECT_EQ(lazy.objects[0].mesh.triangle_count(), chosen.objects[0].mesh.triangle_count()) << height;
+        EXPECT_LE(lazy.objects[0].detail.error_px, 0.5);
+        triangles.push_back(lazy.objects[0].mesh.triangle_count());
+    }
+    EXPECT_LE(8 * triangles[0], triangles[1]);
     // With no view there is nothing to choose for: the mesh as authored.
     EXPECT_EQ(prepare_scene(scene).objects[0].mesh.triangle_count(), 69666u);
 }

@@ -17,8 +17,6 @@ namespace {
 
 // A level within this factor of its target triangle count has reached it.
 constexpr double kReachedFactor = 1.5;
-// Below this many triangles a level is no model at all.
-constexpr double kFewestTriangles = 4;
 
 size_t target_triangles(size_t authored, double share) {
     return size_t(std::max(1.0, std::round(double(authored) * share)));
@@ -149,7 +147,7 @@ LodChain build_lod_chain(const Mesh& authored, const std::vector<double>& shares
     LodChain chain;
     const size_t triangles = authored.triangle_count();
     size_t count = 0;
-    while (count < shares.size() && !(shares[count] < 1.0 && double(triangles) * shares[count] < kFewestTriangles)) ++count;
+    while (count < shares.size() && !(shares[count] < 1.0 && double(triangles) * shares[count] < kFewestLevelTriangles)) ++count;
     // Each level depends on the authored mesh alone, so they are made side by side, a thread a core.
     std::vector<LodLevel> made(count);
     std::atomic<size_t> next{0};
@@ -170,7 +168,7 @@ LodChain build_lod_chain(const Mesh& authored, const std::vector<double>& shares
     }
     if (count < shares.size())
         chain.stall = share_text(shares[count]) + " of " + std::to_string(triangles) + " triangles would be fewer than " +
-                      std::to_string(int(kFewestTriangles));
+                      std::to_string(int(kFewestLevelTriangles));
     return chain;
 }
 

@@ -22,6 +22,9 @@ struct LodChain {
     std::string stall;             // why it ends before the coarsest share asked for; empty if it does not
 };
 
+// No level of a chain has fewer triangles than this.
+inline constexpr double kFewestLevelTriangles = 4;
+
 // The shares a chain has unless told otherwise: 1, 1/2, 1/4, ... 1/64.
 std::vector<double> default_detail_shares();
 

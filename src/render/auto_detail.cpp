@@ -1,5 +1,6 @@
 #include "render/auto_detail.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +28,19 @@ size_t auto_detail_level(const LodChain& chain, const BoundingSphere& bounds, co
         if (level.mesh.triangle_count() < chain.levels[best].mesh.triangle_count()) best = i;
     }
     return best;
+}
+
+LodLevel auto_detail_simplified(const Mesh& authored, const BoundingSphere& bounds, const Object& object, const Camera& camera, int height,
+                                double max_error_px) {
+    std::vector<double> shares = default_detail_shares();
+    if (std::isinf(error_px(1.0, bounds, object, camera, height))) shares = {1.0};  // the camera is inside
+    std::sort(shares.begin(), shares.end());
+    for (double share : shares) {
+        if (share < 1.0 && double(authored.triangle_count()) * share < kFewestLevelTriangles) continue;
+        LodLevel level = simplify_to(authored, share);
+        if (error_px(level.error, bounds, object, camera, height) <= max_error_px) return level;
+    }
+    return simplify_to(authored, 1.0);
 }
 
 } // namespace shadelab

@@ -19,4 +19,10 @@ double error_px(double error, const BoundingSphere& bounds, const Object& object
 size_t auto_detail_level(const LodChain& chain, const BoundingSphere& bounds, const Object& object, const Camera& camera, int height,
                          double max_error_px);
 
+// The same choice without a chain: the default shares (mesh/lod.h) are simplified from the coarsest
+// up, each only when reached, and the first within max_error_px is the level with the fewest triangles
+// that is; the authored mesh (share 1) where none is. A small image needs one simplification or two.
+LodLevel auto_detail_simplified(const Mesh& authored, const BoundingSphere& bounds, const Object& object, const Camera& camera, int height,
+                                double max_error_px);
+
 } // namespace shadelab

@@ -32,23 +32,25 @@ Mesh build_mesh(const MeshSpec& spec) {
 
 // A mesh from a file at the level of detail its spec asks for: the authored mesh from `chain` where one
 // is given (else read), the level from it where it has that share (else simplified here), and for
-// "auto" the level auto_detail_level picks from it (a chain made here where none is given).
+// "auto" the level auto_detail_level picks from it (or, without a chain, auto_detail_simplified).
 Mesh file_mesh(const Object& o, const Camera& camera, const PrepareOptions& options, std::shared_ptr<const LodChain> chain,
                PreparedObject& p) {
     const MeshSpec& spec = o.mesh;
     Mesh authored = chain ? chain->levels.front().mesh : load_obj(spec.file);
-    p.detail.authored_triangles = authored.triangle_count();
+    p.detail.authored_triangles = p.detail.triangles = authored.triangle_count();
     const bool automatic = spec.auto_detail && options.view_height > 0;
     if (!automatic && spec.detail >= 1.0) {
         p.lod = std::move(chain);
         return authored;
     }
     const BoundingSphere bounds = bounding_sphere(authored);
-    if (automatic && !chain) chain = std::make_shared<const LodChain>(build_lod_chain(authored));
     LodLevel made;
     const LodLevel* level = nullptr;
-    if (automatic) {
+    if (automatic && chain) {
         level = &chain->levels[auto_detail_level(*chain, bounds, o, camera, options.view_height, spec.max_error_px)];
+    } else if (automatic) {
+        made = auto_detail_simplified(authored, bounds, o, camera, options.view_height, spec.max_error_px);
+        level = &made;
     } else {
         if (chain)
             for (const LodLevel& l : chain->levels)
@@ -59,6 +61,7 @@ Mesh file_mesh(const Object& o, const Camera& camera, const PrepareOptions& opti
         }
     }
     p.detail.share = level->share;
+    p.detail.triangles = level->mesh.triangle_count();
     p.detail.error = level->error;
     p.detail.sloppy = level->sloppy;
     if (options.view_height > 0) p.detail.error_px = error_px(level->error, bounds, o, camera, options.view_height);

@@ -18,6 +18,7 @@ namespace shadelab {
 // Which level of detail (mesh/lod.h) a mesh from a file is drawn at.
 struct DetailChoice {
     double share = 1;               // of the authored triangles; 1 is the mesh as authored
+    size_t triangles = 0;           // drawn
     size_t authored_triangles = 0;
     double error = 0;               // geometric error, object units (0 as authored)
     double error_px = 0;            // projected for PrepareOptions::view_height (render/auto_detail.h); 0 without one
@@ -31,8 +32,8 @@ struct PreparedObject {
     bool mirrored = false;    // det < 0: counter-clockwise triangles appear clockwise on screen
     Material material;
     DetailChoice detail;      // meshes from files only
-    // The chain the level was chosen from, where one was made ("detail": "auto") or given
-    // (PrepareOptions::chains); null otherwise. Shared by every preparation of the scene that is given it.
+    // The chain the level was chosen from, where one was given (PrepareOptions::chains); null otherwise.
+    // Shared by every preparation of the scene that is given it.
     std::shared_ptr<const LodChain> lod;
 };
 
