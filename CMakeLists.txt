@@ -80,6 +80,7 @@ add_library(shadelab_core STATIC
   src/app/view_camera.cpp
   src/app/view_reload.cpp
   src/app/view_heatmap.cpp
+  src/app/view_detail.cpp
   src/bench/bench.cpp
   src/bench/glmark2.cpp
   src/bench/threads.cpp

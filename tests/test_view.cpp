@@ -2,6 +2,7 @@
 // camera's math, and hot reload (change detection, and a broken shader giving a message, not a crash).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "app/view_camera.h"
+#include "app/view_detail.h"
 #include "app/view_heatmap.h"
 #include "app/view_reload.h"
 #include "gpu/glsl_compiler.h"
@@ -147,6 +149,41 @@ TEST(SceneWrite, RelativeObjPathsBecomeAbsolute) {
     s.objects = {o};
     const Scene back = parse_scene(scene_to_json(s), "saved.json", "/somewhere/else");
     EXPECT_EQ(back.objects[0].mesh.file, (fs::current_path() / "models/x.obj").lexically_normal());
+}
+
+// "detail": "auto" in the viewer: each file's chain made once, and a zoom that changes the level asks
+// for a rebuild, one that does not, none.
+TEST(ViewDetail, AutoChoosesAgainAsTheCameraZooms) {
+    ViewState st;
+    const char* env = std::getenv("SHADELAB_TEST_DATA");
+    const std::filesystem::path dir = env ? std::filesystem::path(env) : std::filesystem::path(__FILE__).parent_path() / "data";
+    st.scene = parse_scene(R"({"camera": {"eye": [0, 0, 9]}, "objects": [{"mesh": {"file": "icosphere.obj", "detail": "auto",
+                               "max_error_px": 2}}, {"mesh": {"primitive": "cube"}}]})",
+                           "auto.json", dir);
+    ensure_chains(st);
+    ASSERT_EQ(st.chains.size(), 1u);
+    const auto chains = object_chains(st);
+    ASSERT_EQ(chains.size(), 2u);
+    ASSERT_TRUE(chains[0]);
+    EXPECT_FALSE(chains[1]);
+    const std::shared_ptr<const LodChain> made = chains[0];
+    ensure_chains(st);
+    EXPECT_EQ(object_chains(st)[0], made);  // not made again
+    PrepareOptions options;
+    options.view_height = 120;
+    options.chains = chains;
+    std::vector<DetailChoice> drawn;
+    for (const PreparedObject& o : prepare_scene(st.scene, options).objects) drawn.push_back(o.detail);
+    EXPECT_EQ(drawn[0].share, 0.25);  // 1.78 px at this distance; 1/8 would be 3.1
+    EXPECT_FALSE(auto_detail_changed(st, drawn, 120));
+    zoom_camera(st.scene.camera, 0.95);  // a little closer: 1/4 is still within 2 px
+    EXPECT_FALSE(auto_detail_changed(st, drawn, 120));
+    zoom_camera(st.scene.camera, 0.5);   // twice as close: 1/4 is past 2 px
+    EXPECT_TRUE(auto_detail_changed(st, drawn, 120));
+    st.scene.camera.eye = {0, 0, 9};
+    EXPECT_TRUE(auto_detail_changed(st, drawn, 480));  // a taller window sees the same error larger
+    st.scene.objects[0].mesh.auto_detail = false;  // a fixed level never changes with the camera
+    EXPECT_FALSE(auto_detail_changed(st, drawn, 480));
 }
 
 TEST(ViewCamera, OrbitKeepsTheDistanceAndTheTarget) {

@@ -18,6 +18,8 @@ endfunction()
 view_test(matches_render_default hide 200x150)
 view_test(matches_render_two_lights hide 160x120 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
 view_test(matches_render_obj hide 128x128 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
+# "detail": "auto" chooses the same level in both (the viewer from its chain, render without one).
+view_test(matches_render_detail_auto hide 160x120 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/icosphere_auto.json)
 # The term view: one term alone equals the scene whose lights have the other terms' colours at 0.
 view_test(term_diffuse term 160x120 diffuse ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/terms_diffuse_only.json)
 view_test(term_specular term 160x120 specular ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/terms_specular_only.json)
@@ -26,6 +28,7 @@ view_test(split_flat_phong split 160x120 flat ${CMAKE_SOURCE_DIR}/scenes/highlig
 # Saved settings: render of the file the viewer saved draws the viewer's picture (an OBJ, framed).
 view_test(saved_scene_renders_the_same save 128x96 ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj)
 view_test(saved_scene_two_lights save 128x96 ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
+view_test(saved_scene_detail_auto save 160x120 ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/icosphere_auto.json)
 # Show edges: the wireframe overlay draws, over the object only.
 view_test(edges_torus edges 160x120 ${CMAKE_SOURCE_DIR}/scenes/torus.json)
 # The heat map of coarse flat shading against fine Phong: the object lights up, the background stays black.

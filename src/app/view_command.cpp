@@ -16,6 +16,7 @@
 #include "app/render_command.h"
 #include "app/view_camera.h"
 #include "app/view_reload.h"
+#include "app/view_detail.h"
 #include "app/view_renderers.h"
 #include "app/view_ui.h"
 #include "app/view_window.h"
@@ -180,8 +181,10 @@ int run_view(const ViewArgs& a) {
         st.heat = a.heat;
         VkExtent2D extent = win.composite.extent;
         // The same prepare_scene of the same scene as render's, so --hide-ui draws render's picture.
+        ensure_chains(st);
         views = build_view_renderers(win.ctx, st, extent, reload.good);
         st.triangles = triangle_count(views.left);
+        st.details = detail_choices(views.left);
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
 
         bool resize = false;
@@ -201,12 +204,14 @@ int run_view(const ViewArgs& a) {
                 glfwWaitEventsTimeout(0.1);
                 continue;
             }
+            bool resized = false;
             if (resize || fb.width != win.swapchain.extent.width || fb.height != win.swapchain.extent.height) {
                 have_shot = false;
                 resize_view_window(win);
                 extent = win.composite.extent;
                 resize_view_renderers(win.ctx, views, extent);
                 resize = false;
+                resized = true;
             }
             st.width = extent.width;
             st.height = extent.height;
@@ -227,6 +232,8 @@ int run_view(const ViewArgs& a) {
                 st.scene.camera = st.home;
                 moved = true;
             }
+            // "detail": "auto" chooses again as the camera moves; a new level is a new mesh.
+            if ((moved || resized) && auto_detail_changed(st, st.details, int(extent.height))) act.rebuild = true;
             if (!reload.watch.dir.empty() && seconds() >= reload.next_poll) {
                 reload.next_poll = seconds() + 0.25;
                 if (shaders_changed(reload.watch)) {
@@ -239,10 +246,12 @@ int run_view(const ViewArgs& a) {
                 if (st.split) refresh_variant(reload, st, st.right);
                 // Built before the old ones go: a failure keeps the last good picture.
                 try {
+                    ensure_chains(st);
                     ViewRenderers fresh = build_view_renderers(win.ctx, st, extent, reload.good);
                     destroy_view_renderers(win.ctx, views);
                     views = fresh;
                     st.triangles = triangle_count(views.left);
+                    st.details = detail_choices(views.left);
                 } catch (const std::exception& e) {
                     st.status = e.what();
                 }

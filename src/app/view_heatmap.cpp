@@ -22,9 +22,13 @@ Scene heat_reference_scene(const Scene& scene) {
             m.subdivisions = std::min(m.subdivisions + 2, 6);
             o.normals = NormalMode::Mesh;
             break;
+        case Primitive::File:
+            // The mesh as authored, as compare's reference of a mesh from a file is.
+            m.detail = 1.0;
+            m.auto_detail = false;
+            break;
         case Primitive::Cube:
-        case Primitive::Plane:
-        case Primitive::File: break;
+        case Primitive::Plane: break;
         }
     }
     return ref;

@@ -9,8 +9,9 @@
 namespace shadelab {
 
 // The reference: Phong, each primitive tessellated finely with its exact analytic normals (a sphere at
-// least 256 x 128, a torus 256 x 128, an icosphere two more subdivisions up to 6); OBJ files, cubes
-// and planes as they are. Camera, lights and materials unchanged.
+// least 256 x 128, a torus 256 x 128, an icosphere two more subdivisions up to 6); a mesh from a file
+// as authored, whatever level of detail is drawn; cubes and planes as they are. Camera, lights and
+// materials unchanged.
 Scene heat_reference_scene(const Scene& scene);
 
 // The colour scale, t in [0, 1]: black, purple, red, orange, yellow, white (0 is black, so an equal

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "app/view_detail.h"
 #include "app/view_heatmap.h"
 #include "gpu/edges.h"
 #include "render/auto_tessellation.h"
@@ -27,8 +28,12 @@ Renderer build_variant(Context& ctx, const ViewState& st, Shading shading, VkExt
         o.vert_spirv = it->second.vert;
         o.frag_spirv = it->second.frag;
     }
-    // "tessellation": "auto" resolves per variant and window size, exactly as `render` resolves it.
-    return create_renderer(ctx, prepare_scene(resolve_auto_tessellation(st.scene, shading, int(extent.width), int(extent.height))), o);
+    // "tessellation": "auto" resolves per variant and window size, and "detail": "auto" per window height,
+    // exactly as `render` resolves them.
+    PrepareOptions prepare;
+    prepare.view_height = int(extent.height);
+    prepare.chains = object_chains(st);
+    return create_renderer(ctx, prepare_scene(resolve_auto_tessellation(st.scene, shading, int(extent.width), int(extent.height)), prepare), o);
 }
 
 Buffer heat_buffer(const Context& ctx, VkExtent2D e) {
@@ -58,7 +63,9 @@ ViewRenderers build_view_renderers(Context& ctx, const ViewState& st, VkExtent2D
             if (r.right.ctx) r.edges_right = create_edges_pipeline(ctx, r.right.layout, st.right == Shading::Flat);
         }
         if (st.heat) {
-            r.reference = create_renderer(ctx, prepare_scene(heat_reference_scene(st.scene)),
+            PrepareOptions prepare;
+            prepare.chains = object_chains(st);  // the authored meshes, not read again
+            r.reference = create_renderer(ctx, prepare_scene(heat_reference_scene(st.scene), prepare),
                                           options_for(st, Shading::Phong, extent));
             r.heat_pixels = heat_buffer(ctx, extent);
         }
@@ -106,6 +113,12 @@ void update_heat_map(ViewRenderers& r, ViewState& st) {
     const std::vector<uint8_t> bytes = encode_rgba8(difference_heatmap(a, b, st.heat_range, st.heat_largest), Encoding::Linear);
     std::memcpy(r.heat_pixels.mapped, bytes.data(), std::min(bytes.size(), size_t(r.heat_pixels.size)));
     r.heat_stale = false;
+}
+
+std::vector<DetailChoice> detail_choices(const Renderer& r) {
+    std::vector<DetailChoice> out;
+    for (const PreparedObject& o : r.scene.objects) out.push_back(o.detail);
+    return out;
 }
 
 size_t triangle_count(const Renderer& r) {

@@ -38,5 +38,7 @@ void sync_view_uniforms(ViewRenderers& r, const ViewState& st);
 void update_heat_map(ViewRenderers& r, ViewState& st);
 
 size_t triangle_count(const Renderer& r);
+// Each object's level of detail as `r` draws it.
+std::vector<DetailChoice> detail_choices(const Renderer& r);
 
 } // namespace shadelab

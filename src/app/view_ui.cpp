@@ -74,6 +74,37 @@ void lights_section(ViewState& st, PanelActions& a) {
     }
 }
 
+// A mesh file's level of detail: "auto" with its bound in pixels, or a level of its chain; and what is
+// drawn, its triangles and its error in pixels.
+void detail_controls(ViewState& st, MeshSpec& m, PanelActions& a) {
+    const auto found = st.chains.find(m.file);
+    if (found == st.chains.end() || !found->second) return;
+    const LodChain& chain = *found->second;
+    a.rebuild |= ImGui::Checkbox("auto detail", &m.auto_detail);
+    if (m.auto_detail) {
+        float px = float(m.max_error_px);
+        if (ImGui::SliderFloat("max error", &px, 0.05f, 8.0f, "%.2f px", ImGuiSliderFlags_Logarithmic)) {
+            m.max_error_px = std::max(double(px), 0.01);
+            a.rebuild = true;
+        }
+    } else {
+        int level = 0;
+        for (size_t i = 0; i < chain.levels.size(); ++i)
+            if (chain.levels[i].share == m.detail) level = int(i);
+        const std::string label = "detail " + share_text(chain.levels[size_t(level)].share);
+        if (ImGui::SliderInt("level", &level, 0, int(chain.levels.size()) - 1, label.c_str())) {
+            m.detail = chain.levels[size_t(level)].share;
+            a.rebuild = true;
+        }
+    }
+    if (size_t(st.object) < st.details.size()) {
+        const DetailChoice& d = st.details[size_t(st.object)];
+        ImGui::Text("detail %s: %zu of %zu triangles", share_text(d.share).c_str(), d.triangles, d.authored_triangles);
+        ImGui::Text("geometric error %.3f px", d.error_px);
+    }
+    if (!chain.stall.empty()) ImGui::TextWrapped("levels end: %s", chain.stall.c_str());
+}
+
 void object_section(ViewState& st, PanelActions& a) {
     if (!ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen) || st.scene.objects.empty()) return;
     if (st.scene.objects.size() > 1)
@@ -111,7 +142,10 @@ void object_section(ViewState& st, PanelActions& a) {
     case Primitive::Icosphere: a.rebuild |= ImGui::SliderInt("subdivisions", &m.subdivisions, 0, 6); break;
     case Primitive::Plane: a.rebuild |= ImGui::SliderInt("subdivisions", &m.subdivisions, 1, 256); break;
     case Primitive::Cube: break;
-    case Primitive::File: ImGui::TextWrapped("%s", m.file.filename().string().c_str()); break;
+    case Primitive::File:
+        ImGui::TextWrapped("%s", m.file.filename().string().c_str());
+        detail_controls(st, m, a);
+        break;
     }
     static const char* modes[] = {"mesh", "angle", "area", "uniform"};
     int n = int(o.normals);

@@ -5,8 +5,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "mesh/lod.h"
+#include "render/prepare.h"
 #include "scene/scene.h"
 #include "shared.h"
 
@@ -26,12 +31,16 @@ struct ViewState {
     float divider = 0.5f;            // fraction of the width
     int object = 0;                  // the object the material and mesh controls edit
     std::filesystem::path obj_file;  // the OBJ the viewer opened, offered as a mesh choice; may be empty
+    // Each mesh file's levels of detail (mesh/lod.h), made once (ensure_chains) and drawn from by every
+    // renderer: the detail slider picks among them, "auto" again as the camera moves.
+    std::map<std::filesystem::path, std::shared_ptr<const LodChain>> chains;
     int dragged_light = -1;          // a point light being dragged in the view
     bool dragging_divider = false;
 
     // Shown in the panel.
     std::string device;
     size_t triangles = 0;
+    std::vector<DetailChoice> details;  // each object's level as drawn (meshes from files)
     uint32_t width = 0, height = 0;
     double cpu_ms = 0, gpu_ms = 0;
     std::filesystem::path shader_dir;  // watched for hot reload; empty: not watched
