@@ -17,6 +17,13 @@ done
 # Each requested scene and variant has a row: 2 spheres + 1 size, 2 variants each, empty once, the quad twice.
 rows=$(grep -c '"group"' "$out/bench.json")
 [ "$rows" -eq 9 ] || { echo "expected 9 results, got $rows"; exit 1; }
+# The detail group: a mesh at each level of detail (here the 320-triangle icosphere for the bunny), the
+# triangles halving from one level to the next, 320 to 5.
+"$shadelab" bench --frames 2 --warmup 1 --groups detail --bunny "$(dirname "$0")/data/icosphere.obj" --shading phong --no-charts \
+    --out "$out-detail" > "$out.stdout" || { cat "$out.stdout"; echo "detail group failed"; exit 1; }
+tris=$(/usr/bin/python3 -c "import json,sys; print(' '.join(str(r['triangles']) for r in json.load(open(sys.argv[1]))['results']))" "$out-detail/bench.json")
+[ "$tris" = "320 160 80 40 20 10 4" ] || { echo "detail levels: $tris"; exit 1; }
+grep -q '"bunny-detail-0.25"' "$out-detail/bench.json" || { echo "no level named bunny-detail-0.25"; exit 1; }
 "$shadelab" bench --groups nonsense --out "$out-bad" 2>"$out.stderr" && { echo "unknown group accepted"; exit 1; }
 grep -q "unknown group" "$out.stderr" || { echo "no message for an unknown group"; exit 1; }
 echo ok

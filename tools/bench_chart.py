@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Charts for `shadelab bench`: frame time against triangles and against pixels, log-log, per variant:
+"""Charts for `shadelab bench`: frame time against triangles (a sphere, and the bunny's levels of detail) and
+against pixels, log-log, per variant:
 the least-squares slope of log(ms) on log(x) (whole sweep and upper half), below 1 wherever a fixed
 cost per frame weighs; the straight line ms = a + b*x fitted by least squares, with its R^2; and the
 steepest log-log slope between two neighbouring points, above 1 where a step or a super-linear
@@ -102,8 +103,9 @@ def main():
     out_dir = sys.argv[2]
     results = data["results"]
     panels = [("triangles", "triangles", "triangles (sphere, {size})"),
+              ("detail", "triangles", "triangles (the bunny's levels of detail, {size})"),
               ("pixels", "pixels", "pixels (default scene, {sides})")]
-    fig, axes = plt.subplots(1, 2, figsize=(12, 7.5))
+    fig, axes = plt.subplots(1, 3, figsize=(18, 7.5))
     slopes = {}
     for ax, (group, key, label) in zip(axes, panels):
         # The axis says what this run swept, which --max-triangles and --max-size may have trimmed.

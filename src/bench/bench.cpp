@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numeric>
 
 #include <sys/resource.h>
 
+#include "mesh/lod.h"
+#include "mesh/obj.h"
 #include "render/renderer.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -91,6 +94,31 @@ std::vector<BenchScene> bench_scenes(const BenchPlan& plan) {
         out.push_back({"bake-off", "bunny", 800, 600, [bunny] { return prepare_obj(bunny); }, plan.shadings, true, false});
         out.push_back({"bake-off", "fullscreen-quad", 800, 600, [] { return prepare_scene(fullscreen_scene()); }, plan.shadings,
                        true, false});
+    }
+    if (wants_bunny("detail")) {
+        // One chain for every level, made when the first is drawn; each level keeps the whole bunny's frame.
+        struct Levels {
+            Scene framed;
+            std::shared_ptr<const LodChain> chain;
+        };
+        const auto levels = std::make_shared<Levels>();
+        for (double share : default_detail_shares()) {
+            char name[48];
+            std::snprintf(name, sizeof name, "bunny-detail-%g", share);
+            out.push_back({"detail", name, 800, 600, [bunny, levels, share] {
+                               if (!levels->chain) {
+                                   levels->framed = prepare_obj(bunny).scene;
+                                   levels->chain = std::make_shared<const LodChain>(build_lod_chain(load_obj(bunny)));
+                               }
+                               Scene scene = levels->framed;
+                               scene.objects[0].mesh.detail = share;
+                               PrepareOptions options;
+                               options.view_height = 600;
+                               options.chains = {levels->chain};
+                               return prepare_scene(scene, options);
+                           },
+                           plan.shadings});
+        }
     }
     if (wants("triangles"))
         for (double t : {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6}) {

@@ -15,12 +15,12 @@
 namespace shadelab {
 
 // Every group `bench` knows, in the order it runs them; by default it runs them all.
-inline const std::vector<std::string> kBenchGroups{"bunny", "meshopt-off", "cull-off", "bake-off", "triangles", "pixels", "floor"};
+inline const std::vector<std::string> kBenchGroups{"bunny", "meshopt-off", "cull-off", "bake-off", "detail", "triangles", "pixels", "floor"};
 
 // One scene at one size; each listed variant is measured on it.
 struct BenchScene {
     std::string group;  // one of kBenchGroups
-    std::string name;   // "bunny", "sphere-1000", "default-512", "empty", "fullscreen-quad"
+    std::string name;   // "bunny", "bunny-detail-0.25", "sphere-1000", "default-512", "empty", "fullscreen-quad"
     uint32_t width = 512, height = 512;
     std::function<PreparedScene()> make;  // built only when its turn comes, so a 10^6 sphere is not held long
     std::vector<Shading> shadings;
@@ -55,7 +55,8 @@ struct BenchResult {
 
 Spread spread(const std::vector<double>& values);
 
-// The standard set: the bunny (optimised and not) at 800x600, the sphere sweep up to max_triangles at
+// The standard set: the bunny (optimised and not) at 800x600, the bunny at each level of detail (1 to
+// 1/64, mesh/lod.h) at 800x600, framed as the whole bunny, the sphere sweep up to max_triangles at
 // 512x512, the default scene at 256^2 up to max_side^2, and the floor at 800x600.
 struct BenchPlan {
     std::string bunny = "/usr/share/glmark2/models/bunny.obj";
