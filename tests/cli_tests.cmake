@@ -57,6 +57,10 @@ cli_test(compare_split_too_fine 2 "icosahedron.obj at tessellation 16384: 20 tri
          compare ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj --tessellations 4096 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+# A picture of the background alone: exit 0, with one warning line and covered_pixels 0.
+cli_test(nothing_covered_warns 0 "shadelab: warning: ${SCENES}/looks_away.json: no object covers any pixel of ${OUT}/cli-away.png"
+         render ${SCENES}/looks_away.json --size 32x32 --output ${OUT}/cli-away.png)
+cli_test(nothing_covered_stats 0 "\"covered_pixels\": 0" render ${SCENES}/looks_away.json --size 32x32 --stats --output ${OUT}/cli-away-stats.png)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)

@@ -489,6 +489,30 @@ TEST_F(GpuTest, EmptySceneIsBackgroundOnly) {
     }
 }
 
+// covered_pixels reads the depth image; the ID attachment, checked against the oracle's rasteriser by
+// the tests above, says independently which pixels an object was drawn into.
+TEST_F(GpuTest, CoveredPixelsAreThePixelsWithAnObjectId) {
+    const struct { const char* json; bool empty; } scenes[] = {
+        {R"({})", false},
+        {R"({"camera": {"eye": [0, 2.5, 3.5]}, "objects": [{"mesh": {"primitive": "plane"}, "scale": 2, "translate": [0, -1, 0]},
+            {"mesh": {"primitive": "sphere"}, "scale": 0.6}]})", false},
+        {R"({"camera": {"eye": [0, 0, 3], "target": [0, 0, 6]}})", true},  // looks away
+        {R"({"objects": []})", true},
+    };
+    for (const auto& [json, empty] : scenes) {
+        RenderOptions options = options_for(Shading::Phong);
+        options.write_ids = true;
+        Renderer r = create_renderer(test::gpu(), prepare_scene(scene_from(json)), options);
+        render_frames(r, 2);
+        const Readback img = read_back(r);
+        const uint64_t covered = covered_pixels(r);
+        destroy_renderer(r);
+        const auto with_id = uint64_t(std::count_if(img.ids.begin(), img.ids.end(), [](glm::uvec2 id) { return id.x != 0; }));
+        EXPECT_EQ(covered, with_id) << json;
+        EXPECT_EQ(covered == 0, empty) << json;
+    }
+}
+
 TEST_F(GpuTest, NoLightsGivesBlack) {
     PreparedScene scene = prepare_scene(scene_from(R"({"lights": []})"));
     Readback img = render(scene, Shading::Gouraud);

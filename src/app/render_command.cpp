@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <future>
+#include <optional>
 
 #include <cstdio>
 #include <cstdlib>
@@ -101,6 +102,7 @@ int run_render(const RenderArgs& a) {
     phase("scene_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
+    std::optional<uint64_t> covered;  // unknown where it need not be counted, and then at least 1
     // The PNG is deflated and written on a thread of its own while Vulkan shuts down: neither needs the other.
     std::future<void> png;
     double png_ms = 0;
@@ -119,6 +121,13 @@ int run_render(const RenderArgs& a) {
         nan_pixels = count_nonfinite(frame);
         std::vector<uint8_t> rgba8 = encode_rgba8(frame, encoding);
         phase("readback_ms");
+        // Counted from the depth image only where --stats asks for the figure, or where the frame's
+        // statistics show no fragment shaded (or the device has none): a fragment shaded lies in 0..1
+        // in depth, which fails the test (LESS) against the clear value 1 only at exactly 1, so such a
+        // frame covers a pixel. The copy costs a submission (1 to 12 ms at 512x512 on lavapipe) that
+        // a normal render need not pay.
+        if (a.stats || times.fragment_invocations == 0) covered = covered_pixels(renderer);
+        phase("covered_ms");
         png = std::async(std::launch::async, [&a, &png_ms, &options, rgba8 = std::move(rgba8)] {
             const auto t0 = Clock::now();
             write_png(a.output, rgba8, int(options.width), int(options.height));
@@ -144,6 +153,7 @@ int run_render(const RenderArgs& a) {
                  {"vertex_invocations", times.vertex_invocations},
                  {"fragment_invocations", times.fragment_invocations},
                  {"nan_pixels", nan_pixels},
+                 {"covered_pixels", covered.value_or(0)},
                  {"encoding", a.encoding},
                  {"output", a.output}};
     }
@@ -154,6 +164,11 @@ int run_render(const RenderArgs& a) {
     stats["phases"] = phases;
 
     if (a.stats) std::printf("%s\n", stats.dump(2).c_str());
+    // A picture of the background alone is no error (the camera may look away on purpose), but it is
+    // rarely what was meant, and nothing in the PNG's bytes says why.
+    if (covered == 0u)
+        std::fprintf(stderr, "shadelab: warning: %s: no object covers any pixel of %s (it shows only the background)\n",
+                     a.scene.empty() ? "the default scene" : a.scene.c_str(), a.output.c_str());
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;

@@ -19,7 +19,8 @@ RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids,
     try {
         t.color = color_image(color_format);
         if (with_ids) t.ids = color_image(kIdFormat);
-        t.depth = create_image(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+        t.depth = create_image(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_DEPTH_BIT);
     } catch (...) {
         destroy_target(ctx, t);
         throw;
@@ -179,6 +180,18 @@ void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buff
     vkCmdCopyImageToBuffer(cmd, target.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, color.buffer, 1, &region);
     if (ids && target.ids.image)
         vkCmdCopyImageToBuffer(cmd, target.ids.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, ids->buffer, 1, &region);
+    transfer_to_host_barrier(cmd);
+}
+
+void record_depth_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& depth) {
+    transition_image(cmd, target.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {target.extent.width, target.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, target.depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth.buffer, 1, &region);
     transfer_to_host_barrier(cmd);
 }
 

@@ -61,4 +61,9 @@ void draw_meshes(VkCommandBuffer cmd, VkExtent2D extent, const GpuScene& scene, 
 // and makes the writes visible to the host. Call after record_frame in the same or a later submission.
 void record_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& color, const Buffer* ids);
 
+// Copies the depth image (kDepthFormat: one float a pixel, row after row) into a host-visible buffer of
+// width * height * 4 bytes, and makes it visible to the host; after record_frame, which leaves the depth
+// image in DEPTH_ATTACHMENT_OPTIMAL (this leaves it in TRANSFER_SRC_OPTIMAL; the next frame clears it).
+void record_depth_readback(VkCommandBuffer cmd, const RenderTarget& target, const Buffer& depth);
+
 } // namespace shadelab

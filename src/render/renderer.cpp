@@ -7,6 +7,7 @@
 #include <string>
 
 #include "util/error.h"
+#include "util/scope.h"
 
 namespace shadelab {
 namespace {
@@ -255,6 +256,17 @@ Readback read_back(Renderer& r) {
         }
     }
     return out;
+}
+
+uint64_t covered_pixels(Renderer& r) {
+    const size_t pixels = size_t(r.options.width) * r.options.height;
+    Buffer depth = create_buffer(*r.ctx, pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    const AtScopeEnd free{[&] { destroy_buffer(*r.ctx, depth); }};
+    immediate_submit(*r.ctx, [&](VkCommandBuffer cmd) { record_depth_readback(cmd, r.target, depth); });
+    const float* d = static_cast<const float*>(depth.mapped);
+    uint64_t covered = 0;
+    for (size_t i = 0; i < pixels; ++i) covered += d[i] < 1.0f;
+    return covered;
 }
 
 double median(std::vector<double> v) {

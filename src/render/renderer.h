@@ -98,6 +98,11 @@ Readback read_back(Renderer& renderer);
 // 512x512 frame costs 1 MiB of fresh memory, the PNG's bytes, not 4 more for a float copy).
 FloatRows color_rows(Renderer& renderer);
 
+// How many pixels of the last frame show an object: those whose depth is nearer than the clear value,
+// 1, which is every pixel a fragment was drawn into (the renderer's pipelines test LESS and write depth).
+// Copies the depth image out in a submission of its own, 4 bytes a pixel; only while no frame is in flight.
+uint64_t covered_pixels(Renderer& renderer);
+
 double median(std::vector<double> values);
 
 } // namespace shadelab
