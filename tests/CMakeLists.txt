@@ -16,7 +16,7 @@ list(APPEND SHADELAB_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
-# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, images.
+# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, framing, images.
 add_executable(shadelab_unit_tests
   test_lighting.cpp
   test_primitives.cpp
@@ -31,7 +31,8 @@ add_executable(shadelab_unit_tests
   test_flat_mesh.cpp
   test_back_faces.cpp
   test_optimize.cpp
-  test_bench.cpp)
+  test_bench.cpp
+  test_framing.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
 # arrive: the test binaries set their own environment instead (gpu_test_env.cpp), and find their data

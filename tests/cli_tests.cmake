@@ -57,6 +57,12 @@ cli_test(compare_split_too_fine 2 "icosahedron.obj at tessellation 16384: 20 tri
          compare ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj --tessellations 4096 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+# An OBJ framed alone is never seen edge-on or from behind. Each square, 2 x 2, is framed face-on: its
+# bounding sphere's radius is sqrt 2, the eye sqrt 2 / sin 22.5 deg * 1.05 = 3.8802 from its centre, so
+# its half-side spans 32 / (3.8802 * tan 22.5 deg) = 19.910 pixels of 64, and pixel centres 12.5 to 51.5
+# fall inside: 40 x 40. Edge-on or from behind it would cover none.
+cli_test(obj_planar_face_on 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_x.obj --size 64x64 --stats --output ${OUT}/cli-planar-x.png)
+cli_test(obj_planar_back_face 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_back.obj --size 64x64 --stats --output ${OUT}/cli-planar-back.png)
 # A picture of the background alone: exit 0, with one warning line and covered_pixels 0.
 cli_test(nothing_covered_warns 0 "shadelab: warning: ${SCENES}/looks_away.json: no object covers any pixel of ${OUT}/cli-away.png"
          render ${SCENES}/looks_away.json --size 32x32 --output ${OUT}/cli-away.png)

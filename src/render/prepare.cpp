@@ -90,6 +90,41 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
 } // namespace shadelab
 
 namespace shadelab {
+namespace {
+
+// Where an OBJ framed alone is seen from: the unit vector from its centre towards the eye, and the
+// camera's up.
+struct View {
+    glm::dvec3 toward_eye;
+    glm::dvec3 up;
+};
+
+// A view sees, of each face, its area projected along the view, if the face's winding faces the eye
+// (back faces are culled): of a face with area vector a (its normal times its area), max(0, a . d) from
+// direction d. The view from +Z (down -Z) is kept unless it sees less than kLeastShareSeen of what the
+// best of the six axis directions sees, as a model seen edge-on or from behind does; then the best is
+// taken, the first of equals in the order +Z, -Z, +X, -X, +Y, -Y. Up is +Y, except seen along Y,
+// where it is -Z from above and +Z from below (so +X is to the right either way).
+constexpr double kLeastShareSeen = 0.1;
+
+View choose_view(const Mesh& mesh) {
+    glm::dvec3 seen_from_plus(0), seen_from_minus(0);  // per axis
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const glm::dvec3 a(mesh.positions[mesh.indices[i]]), b(mesh.positions[mesh.indices[i + 1]]), c(mesh.positions[mesh.indices[i + 2]]);
+        const glm::dvec3 area = 0.5 * glm::cross(b - a, c - a);
+        seen_from_plus += glm::max(area, 0.0);
+        seen_from_minus -= glm::min(area, 0.0);
+    }
+    const View views[] = {{{0, 0, 1}, {0, 1, 0}},  {{0, 0, -1}, {0, 1, 0}}, {{1, 0, 0}, {0, 1, 0}},
+                          {{-1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 0, -1}}, {{0, -1, 0}, {0, 0, 1}}};
+    const double seen[] = {seen_from_plus.z, seen_from_minus.z, seen_from_plus.x, seen_from_minus.x, seen_from_plus.y, seen_from_minus.y};
+    size_t best = 0;
+    for (size_t i = 1; i < 6; ++i)
+        if (seen[i] > seen[best]) best = i;
+    return seen[0] < kLeastShareSeen * seen[best] ? views[best] : views[0];
+}
+
+} // namespace
 
 PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions& options) {
     Scene scene;
@@ -119,12 +154,15 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
                          ", outside 1e-6 to 1e6, so it cannot be framed alone: give it a scale in a scene file");
 
     Camera& cam = prepared.scene.camera;
+    const View view = choose_view(mesh);
     const double distance = radius / std::sin(glm::radians(cam.fov_y) / 2.0) * 1.05;
     cam.target = center;
-    cam.eye = center + glm::dvec3(0, 0, distance);
+    cam.eye = center + distance * view.toward_eye;
+    cam.up = view.up;
     cam.near = std::max(distance - 2.0 * radius, distance * 1e-3);
     cam.far = distance + 2.0 * radius;
-    prepared.scene.lights[0].position = cam.eye + glm::dvec3(radius, radius, 0);
+    const glm::dvec3 right = glm::cross(-view.toward_eye, view.up);
+    prepared.scene.lights[0].position = cam.eye + radius * (right + view.up);
     return prepared;
 }
 

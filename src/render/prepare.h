@@ -50,8 +50,10 @@ glm::dmat4 projection_matrix(const Camera& camera, double aspect);
 namespace shadelab {
 
 // An OBJ file as a scene: the default light and material, the camera fitted to the mesh's bounding
-// sphere (looking down -Z at its centre, filling the vertical field of view), the light above and
-// to the right of the camera.
+// sphere (looking at its centre, filling the vertical field of view), the light above and to the right
+// of the camera. The camera looks down -Z, unless from +Z it sees less than a tenth of the faces' area
+// that it sees from the best of the six axis directions (a model seen edge-on or from behind); it then
+// looks from that direction (prepare.cpp says how the area is counted and equals are ordered).
 PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions& options = {});
 
 // What the front ends open: "" is the default scene, a path ending in .obj (any case) a framed OBJ
