@@ -17,3 +17,12 @@ while [ $i -lt 2 ]; do
   i=$((i + 1))
 done
 mkdir -p "$dir/a_directory.obj"
+# a triangle in UTF-16 and UTF-32, with byte order marks, and in UTF-16LE without one
+triangle='v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'
+{ printf '\376\377'; printf "$triangle" | iconv -f UTF-8 -t UTF-16BE; } > "$dir/UTF-16BE-marked.obj"
+{ printf '\377\376'; printf "$triangle" | iconv -f UTF-8 -t UTF-16LE; } > "$dir/UTF-16LE-marked.obj"
+{ printf '\000\000\376\377'; printf "$triangle" | iconv -f UTF-8 -t UTF-32BE; } > "$dir/UTF-32BE-marked.obj"
+{ printf '\377\376\000\000'; printf "$triangle" | iconv -f UTF-8 -t UTF-32LE; } > "$dir/UTF-32LE-marked.obj"
+printf "$triangle" | iconv -f UTF-8 -t UTF-16LE > "$dir/UTF-16LE.obj"
+# Latin-1 text without a face
+printf 'v 0 0 0\n# caf\351\n' > "$dir/latin1.obj"

@@ -321,6 +321,57 @@ TEST(Obj, ByteOrderMarkIsSkipped) {
     EXPECT_EQ(parse_error("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nf 1 2 3\n"), "t.obj:3: vertex index out of range in '3' (the file has 2 vertices)");
 }
 
+// `ascii` as UTF-16 or UTF-32 (each character's code in `width` bytes, in the byte order asked for),
+// after the byte order mark where `mark` is set.
+std::string widened(const std::string& ascii, size_t width, bool big_endian, bool mark) {
+    std::string out;
+    const auto put = [&](uint32_t code) {
+        for (size_t i = 0; i < width; ++i) {
+            const size_t shift = 8 * (big_endian ? width - 1 - i : i);
+            out += char((code >> shift) & 0xFF);
+        }
+    };
+    if (mark) put(0xFEFF);
+    for (char c : ascii) put(uint32_t(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// Read as bytes, a UTF-16 or UTF-32 file is NULs between its characters, which both readers take for
+// line ends: it once loaded as a file without faces, "no triangles (the file has no faces)".
+TEST(Obj, WideEncodingsAreNamed) {
+    const std::string triangle = "# a triangle\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const struct { size_t width; bool big_endian; const char* name; } encodings[] = {
+        {2, true, "UTF-16BE"}, {2, false, "UTF-16LE"}, {4, true, "UTF-32BE"}, {4, false, "UTF-32LE"}};
+    for (const auto& e : encodings)
+        for (bool mark : {true, false})
+            EXPECT_EQ(parse_error(widened(triangle, e.width, e.big_endian, mark)),
+                      std::string("t.obj: is ") + e.name + " text, not ASCII or UTF-8 as an OBJ file must be (iconv -f " + e.name +
+                          " -t UTF-8 converts it)")
+                << e.name << (mark ? " with" : " without") << " a byte order mark";
+    // ASCII and UTF-8 text still load, with non-ASCII bytes in a comment or a name, and so does a
+    // file whose first bytes only look like a mark's or a wide character's to a looser test.
+    EXPECT_EQ(parse_obj("# caf\xC3\xA9\n" + triangle, "t.obj").triangle_count(), 1u);
+    EXPECT_EQ(parse_obj("o caf\xE9\n" + triangle, "t.obj").triangle_count(), 1u);  // Latin-1: harmless beside faces
+    EXPECT_EQ(parse_obj("\xFE" + triangle, "t.obj").triangle_count(), 1u);
+    EXPECT_EQ(parse_obj("v\t0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj").triangle_count(), 1u);
+}
+
+// Without a face, bytes that are not text mean that the file is likely no OBJ file at all: the first
+// such byte and its line are named instead of "no triangles".
+TEST(Obj, FacelessFileThatIsNotTextSaysSo) {
+    EXPECT_EQ(parse_error("v 0 0 0\n# caf\xE9\n"), "t.obj:2: byte 0xE9 is not ASCII or UTF-8 text, and the file has no faces: is it an OBJ file?");
+    using namespace std::literals;
+    EXPECT_EQ(parse_error("v 0 0 0\r\nv 1 0 0\rbin\0ary\n"s),
+              "t.obj:3: byte 0x00 is not ASCII or UTF-8 text, and the file has no faces: is it an OBJ file?");
+    // Malformed UTF-8: a lead byte without its continuation, an overlong form, a surrogate, past
+    // U+10FFFF, a sequence cut short.
+    for (const char* bad : {"\xC3(", "\xC0\x80", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82"})
+        EXPECT_EQ(parse_error(std::string("# ") + bad + "\n").rfind("t.obj:1: byte 0x", 0), 0u) << bad;
+    // Valid UTF-8 of every length without a face is only a file without faces.
+    EXPECT_EQ(parse_error("# \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF\n"), "t.obj: no triangles (the file has no faces)");
+    EXPECT_EQ(parse_error(""), "t.obj: no triangles (the file has no faces)");
+}
+
 TEST(Obj, MissingFileOrDirectoryIsAnError) {
     const fs::path missing = data("no_such_file.obj");
     const std::string message = load_error(missing);

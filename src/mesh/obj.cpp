@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -210,6 +211,61 @@ std::vector<FaceLine> scan(const std::string& name, std::string_view text) {
     return faces;
 }
 
+// OBJ statements are ASCII. A file in UTF-16 or UTF-32 has a zero byte beside each of their characters,
+// which both readers take for the end of a line, so it would read as a file without faces. Its encoding
+// is told by its byte order mark or, without one, by the zero bytes around its first character, where
+// that is ASCII (as JSON's RFC 4627 tells them apart); the iconv name for it, or "" for neither.
+std::string wide_encoding(std::string_view text) {
+    using namespace std::literals;
+    const auto starts = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
+    if (starts("\x00\x00\xFE\xFF"sv)) return "UTF-32BE";
+    if (starts("\xFF\xFE\x00\x00"sv)) return "UTF-32LE";  // before UTF-16LE's mark, its first two bytes
+    if (starts("\xFE\xFF"sv)) return "UTF-16BE";
+    if (starts("\xFF\xFE"sv)) return "UTF-16LE";
+    const auto ascii = [&](size_t i) { return i < text.size() && ((text[i] >= 0x20 && text[i] < 0x7F) || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'); };
+    const auto zero = [&](size_t i) { return i < text.size() && text[i] == 0; };
+    if (zero(0) && zero(1) && zero(2) && ascii(3)) return "UTF-32BE";
+    if (ascii(0) && zero(1) && zero(2) && zero(3)) return "UTF-32LE";
+    if (zero(0) && ascii(1)) return "UTF-16BE";
+    if (ascii(0) && zero(1)) return "UTF-16LE";
+    return "";
+}
+
+// The offset of the first byte that is not ASCII or UTF-8 text (malformed, overlong, a surrogate, past
+// U+10FFFF, or a NUL), or npos.
+size_t first_non_text(std::string_view s) {
+    size_t i = 0;
+    while (i < s.size()) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c == 0) return i;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        const size_t more = (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : 0;
+        if (more == 0 || i + more >= s.size()) return i;
+        uint32_t code = c & (0x3Fu >> more);
+        for (size_t k = 1; k <= more; ++k) {
+            const auto d = static_cast<unsigned char>(s[i + k]);
+            if ((d & 0xC0) != 0x80) return i;
+            code = (code << 6) | (d & 0x3Fu);
+        }
+        const uint32_t least = more == 1 ? 0x80 : more == 2 ? 0x800 : 0x10000;
+        if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+        i += more + 1;
+    }
+    return std::string_view::npos;
+}
+
+// The number of the line (as for_each_line counts them) that holds byte `offset` of `text`.
+size_t line_of(std::string_view text, size_t offset) {
+    size_t at = 0;
+    for_each_line(text, [&](size_t number, std::string_view line) {
+        if (size_t(line.data() - text.data()) <= offset) at = number;
+    });
+    return std::max<size_t>(at, 1);
+}
+
 // Reads a string in place, so that tinyobjloader's stream is not a second copy of a large file.
 struct StringReader : std::streambuf {
     explicit StringReader(std::string_view text) {
@@ -345,6 +401,9 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
     if (text.size() > size_t(kMaxFileBytes)) fail(name, "too large: at most 512 MiB");
     // A UTF-8 byte order mark (Windows tools write one) is no part of the first statement: left in, it
     // hid the first vertex from both readers, and the faces then pointed past the last.
+    if (const std::string encoding = wide_encoding(text); !encoding.empty())
+        fail(name, "is " + encoding + " text, not ASCII or UTF-8 as an OBJ file must be (iconv -f " + encoding +
+                       " -t UTF-8 converts it)");
     std::string_view body = text;
     if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);
     const std::vector<FaceLine> face_lines = scan(name, body);
@@ -441,7 +500,17 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
         for (uint32_t t : triangles) mesh.indices.push_back(ids[t]);
     }
 
-    if (mesh.indices.empty()) fail(name, "no triangles (the file has no faces)");
+    if (mesh.indices.empty()) {
+        // Without a face, a byte that is not text says more than "no faces" does: it is likely no OBJ
+        // file at all. (With faces, such bytes are in comments or names, and harmless.)
+        if (const size_t at = first_non_text(body); at != std::string_view::npos) {
+            char byte[8];
+            std::snprintf(byte, sizeof(byte), "0x%02X", static_cast<unsigned char>(body[at]));
+            fail(at_line(name, line_of(body, at)),
+                 std::string("byte ") + byte + " is not ASCII or UTF-8 text, and the file has no faces: is it an OBJ file?");
+        }
+        fail(name, "no triangles (the file has no faces)");
+    }
     // A zero normal has no direction to shade with; leave normals to be recomputed instead.
     if (zero_normal) mesh.normals.clear();
     return mesh;
