@@ -67,6 +67,10 @@ cli_test(obj_planar_back_face 0 "\"covered_pixels\": 1600" render ${CMAKE_CURREN
 cli_test(nothing_covered_warns 0 "shadelab: warning: ${SCENES}/looks_away.json: no object covers any pixel of ${OUT}/cli-away.png"
          render ${SCENES}/looks_away.json --size 32x32 --output ${OUT}/cli-away.png)
 cli_test(nothing_covered_stats 0 "\"covered_pixels\": 0" render ${SCENES}/looks_away.json --size 32x32 --stats --output ${OUT}/cli-away-stats.png)
+# Real models as a user loads them: every OBJ of Debian's assimp-testmodels, and glmark2-data's bunny,
+# renders with covered pixels or is refused with exit 2 in one line naming it (skipped without the package).
+add_test(NAME cli.obj_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/obj_corpus.sh $<TARGET_FILE:shadelab> ${OUT}/obj-corpus)
+set_tests_properties(cli.obj_corpus PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli SKIP_RETURN_CODE 77)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
