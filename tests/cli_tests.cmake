@@ -58,6 +58,20 @@ cli_test(compare_bad_detail_fraction 2 "--details 1/0: expected shares" compare 
 cli_test(compare_detail_twice 2 "--details 0.25: named twice" compare --details 1/4,0.25 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+# An OBJ framed alone is never seen edge-on or from behind. Each square, 2 x 2, is framed face-on: its
+# bounding sphere's radius is sqrt 2, the eye sqrt 2 / sin 22.5 deg * 1.05 = 3.8802 from its centre, so
+# its half-side spans 32 / (3.8802 * tan 22.5 deg) = 19.910 pixels of 64, and pixel centres 12.5 to 51.5
+# fall inside: 40 x 40. Edge-on or from behind it would cover none.
+cli_test(obj_planar_face_on 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_x.obj --size 64x64 --stats --output ${OUT}/cli-planar-x.png)
+cli_test(obj_planar_back_face 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_back.obj --size 64x64 --stats --output ${OUT}/cli-planar-back.png)
+# A picture of the background alone: exit 0, with one warning line and covered_pixels 0.
+cli_test(nothing_covered_warns 0 "shadelab: warning: ${SCENES}/looks_away.json: no object covers any pixel of ${OUT}/cli-away.png"
+         render ${SCENES}/looks_away.json --size 32x32 --output ${OUT}/cli-away.png)
+cli_test(nothing_covered_stats 0 "\"covered_pixels\": 0" render ${SCENES}/looks_away.json --size 32x32 --stats --output ${OUT}/cli-away-stats.png)
+# Real models as a user loads them: every OBJ of Debian's assimp-testmodels, and glmark2-data's bunny,
+# renders with covered pixels or is refused with exit 2 in one line naming it (skipped without the package).
+add_test(NAME cli.obj_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/obj_corpus.sh $<TARGET_FILE:shadelab> ${OUT}/obj-corpus)
+set_tests_properties(cli.obj_corpus PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli SKIP_RETURN_CODE 77)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
