@@ -188,17 +188,10 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
     scene.objects.push_back(object);
     PreparedScene prepared = prepare_scene(scene, options);
 
-    // Bounding sphere: the box's centre and the farthest vertex from it.
     const Mesh& mesh = prepared.objects[0].mesh;
-    glm::dvec3 lo(mesh.positions[0]), hi(mesh.positions[0]);
-    for (const glm::vec3& p : mesh.positions) {
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
-    }
-    const glm::dvec3 center = 0.5 * (lo + hi);
-    double radius = 0;
-    for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - center));
-    if (radius <= 0) radius = 1;
+    const BoundingSphere bounds = bounding_sphere(mesh);
+    const glm::dvec3 center = bounds.center;
+    const double radius = bounds.radius > 0 ? bounds.radius : 1.0;
     // The framed scene keeps to the scene reader's bounds on lengths (1e-6 to 1e6): the camera and light
     // sit a few radii out, and the shader's float lengths of a mesh 1e-20 across underflowed to 0 (ambient
     // light only, or black), of one 1e20 across overflowed.
