@@ -151,38 +151,50 @@ void prepare_frame(Renderer& r, int slot, bool with_queries) {
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
+// Submits cmds[slot] and waits for it, preparing the next frame into the other slot meanwhile if
+// `next`; appends the frame's times, from `start` to its fence.
+void run_frame(Renderer& r, int slot, bool next, bool with_queries, std::chrono::steady_clock::time_point start, FrameTimes& times) {
+    const Context& ctx = *r.ctx;
+    VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmd_info.commandBuffer = r.cmds[size_t(slot)];
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmd_info;
+    VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &submit, r.fence));
+    // The next frame's half and command buffer are the ones this frame does not read. It shares
+    // the query pool, which it resets when it runs, after this frame's results are read below.
+    if (next) prepare_frame(r, slot ^ 1, with_queries);
+    VK_CHECK(vkWaitForFences(ctx.device, 1, &r.fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(ctx.device, 1, &r.fence));
+    auto end = std::chrono::steady_clock::now();
+    times.wall_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    if (with_queries) {
+        const FrameResults q = read_queries(ctx, r.queries);
+        times.gpu_ms.push_back(q.gpu_ms);
+        times.vertex_invocations = q.vertex_invocations;
+        times.fragment_invocations = q.fragment_invocations;
+    }
+}
+
 } // namespace
 
 FrameTimes render_frames(Renderer& r, int frames, bool with_queries) {
-    const Context& ctx = *r.ctx;
     FrameTimes times;
     times.wall_ms.reserve(size_t(frames));  // no allocation inside the timed loop
     times.gpu_ms.reserve(size_t(frames));
     auto start = std::chrono::steady_clock::now();
     prepare_frame(r, 0, with_queries);
     for (int f = 0; f < frames; ++f) {
-        const int slot = f & 1;
-        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = r.cmds[size_t(slot)];
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &cmd_info;
-        VK_CHECK(vkQueueSubmit2(ctx.queue, 1, &submit, r.fence));
-        // The next frame's half and command buffer are the ones this frame does not read. It shares
-        // the query pool, which it resets when it runs, after this frame's results are read below.
-        if (f + 1 < frames) prepare_frame(r, slot ^ 1, with_queries);
-        VK_CHECK(vkWaitForFences(ctx.device, 1, &r.fence, VK_TRUE, UINT64_MAX));
-        VK_CHECK(vkResetFences(ctx.device, 1, &r.fence));
-        auto end = std::chrono::steady_clock::now();
-        times.wall_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-        if (with_queries) {
-            const FrameResults q = read_queries(ctx, r.queries);
-            times.gpu_ms.push_back(q.gpu_ms);
-            times.vertex_invocations = q.vertex_invocations;
-            times.fragment_invocations = q.fragment_invocations;
-        }
+        run_frame(r, f & 1, f + 1 < frames, with_queries, start, times);
         start = std::chrono::steady_clock::now();
     }
+    return times;
+}
+
+FrameTimes render_steady_frame(Renderer& r, bool with_queries) {
+    FrameTimes times;
+    prepare_frame(r, 0, with_queries);
+    run_frame(r, 0, true, with_queries, std::chrono::steady_clock::now(), times);
     return times;
 }
 

@@ -90,6 +90,10 @@ void update_uniforms(Renderer& renderer);
 // frames carry no timestamps or statistics: on lavapipe each costs two scenes more (record_frame), so
 // `bench` times the frames without them, as glmark2's run, and takes the GPU times from a second series.
 FrameTimes render_frames(Renderer& renderer, int frames, bool with_queries = true);
+// Renders one frame and times it as a frame in the middle of render_frames' series is timed: recorded
+// beforehand, and timed from its submission to its fence with the next frame's cull and recording
+// (done, then left unsubmitted) in that time.
+FrameTimes render_steady_frame(Renderer& renderer, bool with_queries = true);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
 // The last frame's colour where the host can read it without a copy of its own: in the target itself
