@@ -73,6 +73,7 @@ add_library(shadelab_core STATIC
   src/compare/scenes.cpp
   src/compare/sweep.cpp
   src/compare/results.cpp
+  src/compare/timing.cpp
   src/app/compare_command.cpp
   src/scene/scene_write.cpp
   src/app/view_camera.cpp
