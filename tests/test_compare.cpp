@@ -27,13 +27,18 @@ protected:
     static SweepSettings settings() {
         SweepSettings s;
         s.width = s.height = 128;
-        s.frames = 1;
+        s.timing.min_frames = 1;
+        s.timing.max_ms = 20;  // these tests check no time: enough to time, not to settle
         return s;
     }
+    // Accuracy and speed, as compare measures them.
     static Row run(const SweepScene& scene, Shading shading, int level) {
-        const Reference ref = make_reference(test::gpu(), scene, variant(shading), settings());
+        const Variant v = variant(shading);
+        const Reference ref = make_reference(test::gpu(), scene, v, settings());
         Shot shot;
-        return measure(test::gpu(), scene, variant(shading), level, ref, settings(), shot);
+        Row row = measure(test::gpu(), scene, v, level, ref, settings(), shot);
+        time_together(test::gpu(), {{&scene, &v, level, &row}}, settings());
+        return row;
     }
 };
 
@@ -55,10 +60,15 @@ TEST_F(CompareTest, ErrorFallsAsTessellationRisesForEachVariant) {
             double previous = 1e9;
             for (int level : {8, 32, 128}) {
                 Shot shot;
-                const Row row = measure(test::gpu(), scene, variant(s), level, ref, settings(), shot);
+                const Variant v = variant(s);
+                Row row = measure(test::gpu(), scene, v, level, ref, settings(), shot);
+                time_together(test::gpu(), {{&scene, &v, level, &row}}, settings());
                 EXPECT_LT(row.error.rmse, previous) << name << " " << to_string(s) << " at " << level;
                 previous = row.error.rmse;
                 EXPECT_GT(row.wall_ms, 0);
+                EXPECT_GE(row.wall_ms, row.wall_ms_p10);
+                EXPECT_GE(row.wall_ms_p90, row.wall_ms);
+                EXPECT_GE(row.timed_frames, 1);
                 EXPECT_GT(row.fragment_invocations, 0u);
             }
         }
@@ -139,10 +149,13 @@ TEST_F(CompareTest, AConfigurationThatFailsIsNamedWithItsSceneVariantAndLevel) {
     const SweepScene highlight = builtin("highlight");
     const Reference ref = make_reference(test::gpu(), highlight, variant(Shading::Phong), small_target);
     Shot shot;
-    EXPECT_EQ(error_of([&] { measure(small, highlight, variant(Shading::Phong), 64, ref, small_target, shot); }),
-              "built-in scene highlight, phong at tessellation 64: objects[0]: its mesh of 3968 triangles needs 48 KiB of "
-              "vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one allocation, and this device "
-              "allows at most 92 KiB");
+    const std::string too_big = "built-in scene highlight, phong at tessellation 64: objects[0]: its mesh of 3968 triangles needs 48 KiB of "
+                                "vertices and 93 KiB of indices (each triangle's twice, for the cull), each in one allocation, and this "
+                                "device allows at most 92 KiB";
+    EXPECT_EQ(error_of([&] { measure(small, highlight, variant(Shading::Phong), 64, ref, small_target, shot); }), too_big);
+    const Variant timed = variant(Shading::Phong);
+    Row row;
+    EXPECT_EQ(error_of([&] { time_together(small, {{&highlight, &timed, 64, &row}}, small_target); }), too_big);
 
     // A scene given by its file is named by its path; an analytic reference by its lighting model.
     const std::string path = test::output_dir() + "/compare-scenes/user-limits.json";  // beside builtin()'s

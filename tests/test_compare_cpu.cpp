@@ -129,6 +129,19 @@ TEST(CompareResults, RowsRoundTripThroughJson) {
     r.reference = "analytic ray-cast";
     const Row back = row_from_json(row_json(r), "x.json");
     EXPECT_EQ(back.error.nonfinite, 5);
+    r.wall_ms_p10 = 1.25;
+    r.wall_ms_p90 = 2.5;
+    r.timed_frames = 140;
+    const Row spread = row_from_json(row_json(r), "x.json");
+    EXPECT_EQ(spread.wall_ms_p10, 1.25);
+    EXPECT_EQ(spread.wall_ms_p90, 2.5);
+    EXPECT_EQ(spread.timed_frames, 140);
+    nlohmann::json unspread = row_json(r);
+    for (const char* key : {"wall_ms_p10", "wall_ms_p90", "timed_frames"}) unspread.erase(key);  // from before the spread was kept
+    const Row before = row_from_json(unspread, "x.json");
+    EXPECT_EQ(before.wall_ms_p10, 1.5);  // no spread about the median
+    EXPECT_EQ(before.wall_ms_p90, 1.5);
+    EXPECT_EQ(before.timed_frames, 0);
     nlohmann::json old = row_json(r);
     old.erase("nonfinite_pixels");  // results.json from before the count: read as none
     EXPECT_EQ(row_from_json(old, "x.json").error.nonfinite, 0);

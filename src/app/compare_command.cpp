@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -26,7 +27,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--shading", a.shading, "Comma-separated variants")->capture_default_str();
     cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels (default 8,16,32,64,128,256)");
     cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
-    cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Least timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
     cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->capture_default_str();
     cmd->add_option("--sweep-light", a.sweep_light, "Light-arc steps for the stability sweep (0: none)")->check(CLI::Range(0, 100000))->capture_default_str();
@@ -218,7 +219,9 @@ int run_merge(const CompareArgs& a) {
                 throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at tessellation " + std::to_string(r.tessellation) +
                                  " is also in " + it->second + " (a shard named twice?)");
             all_rows.push_back(j);
-            all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
+            // A row from before the count gets its 0, and one from before the spread its median for both ends.
+            const nlohmann::json read = row_json(r);
+            for (const char* key : {"nonfinite_pixels", "wall_ms_p10", "wall_ms_p90", "timed_frames"}) all_rows.back()[key] = read[key];
         }
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
@@ -261,7 +264,7 @@ int run_compare(const CompareArgs& a) {
     if (!a.merge.empty()) return run_merge(a);
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
-    settings.frames = a.frames;
+    settings.timing.min_frames = a.frames;
     const std::vector<Variant> variants = parse_variants(a);
     const std::vector<int> levels = parse_levels(a.tessellations);
     settings.finest_level = *std::max_element(levels.begin(), levels.end());
@@ -321,7 +324,9 @@ int run_compare(const CompareArgs& a) {
         const AtScopeEnd close{[&] { destroy_context(ctx); }};
         device = ctx.properties.deviceName;
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
-        const size_t total = mine.size() + (stability ? 1 : 0);
+        std::set<size_t> timed;  // the scenes with a configuration here: each is timed, after its accuracy, as one more step
+        for (const Config& c : mine) timed.insert(c.scene);
+        const size_t total = mine.size() + timed.size() + (stability ? 1 : 0);
         size_t done = 0;
         for (const Config& c : mine) {
             const SweepScene& scene = scenes[c.scene];
@@ -348,6 +353,17 @@ int run_compare(const CompareArgs& a) {
             j["reference_image"] = image_name(scene.name, "reference-" + model);
             row_docs.push_back(j);
             rows.push_back(std::move(row));
+            ++done;
+        }
+        // Speed: each scene's configurations timed together (time_together), rows[i] being mine[i]'s.
+        for (size_t s : timed) {
+            std::vector<TimingJob> jobs;
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) jobs.push_back({&scenes[s], &variants[mine[i].variant], mine[i].level, &rows[i]});
+            progress(a.quiet, done, total, "timing " + scenes[s].name);
+            time_together(ctx, jobs, settings);
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) row_docs[i].update(row_json(rows[i]));
             ++done;
         }
         if (stability) {
@@ -377,7 +393,8 @@ int run_compare(const CompareArgs& a) {
     nlohmann::json doc = {{"device", device},
                           {"width", settings.width},
                           {"height", settings.height},
-                          {"frames", settings.frames},
+                          {"frames", settings.timing.min_frames},
+                          {"timing", timing_json(settings.timing)},
                           {"tessellations", levels},
                           {"scenes", scene_names},
                           {"variants", variant_names},

@@ -18,6 +18,9 @@ nlohmann::json row_json(const Row& r) {
             {"index_bytes", r.index_bytes},
             {"wall_ms", r.wall_ms},
             {"gpu_ms", r.gpu_ms},
+            {"wall_ms_p10", r.wall_ms_p10},
+            {"wall_ms_p90", r.wall_ms_p90},
+            {"timed_frames", r.timed_frames},
             {"vertex_invocations", r.vertex_invocations},
             {"fragment_invocations", r.fragment_invocations},
             {"rmse", r.error.rmse},
@@ -45,6 +48,10 @@ Row row_from_json(const nlohmann::json& j, const std::string& where) {
         r.index_bytes = j.at("index_bytes").get<uint64_t>();
         r.wall_ms = j.at("wall_ms").get<double>();
         r.gpu_ms = j.at("gpu_ms").get<double>();
+        // Absent from results before the spread was kept: a spread of none, from an unknown count.
+        r.wall_ms_p10 = j.value("wall_ms_p10", r.wall_ms);
+        r.wall_ms_p90 = j.value("wall_ms_p90", r.wall_ms);
+        r.timed_frames = j.value("timed_frames", 0);
         r.vertex_invocations = j.at("vertex_invocations").get<uint64_t>();
         r.fragment_invocations = j.at("fragment_invocations").get<uint64_t>();
         r.error.rmse = j.at("rmse").get<double>();
@@ -77,19 +84,24 @@ nlohmann::json stability_json(const StabilitySeries& s) {
             {"mean_centroid_err_px", s.mean_centroid_err_px}};
 }
 
+nlohmann::json timing_json(const TimingRule& t) {
+    return {{"cost_quantile", kCostQuantile}, {"spread", t.spread}, {"min_frames", t.min_frames}, {"max_frames", t.max_frames}, {"max_ms", t.max_ms}};
+}
+
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
     std::string out =
         "scene,shading,tessellation,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,"
         "p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch,compared_pixels,vertex_bytes,index_bytes,reference,"
-        "nonfinite_pixels\n";
+        "nonfinite_pixels,wall_ms_p10,wall_ms_p90,timed_frames\n";
     char buf[512];
     for (const Row& r : rows) {
-        std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s,%lld\n",
+        std::snprintf(buf, sizeof buf, "%s,%s,%d,%llu,%.4f,%.4f,%llu,%llu,%.6g,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%lld,%lld,%llu,%llu,%s,%lld,%.4f,%.4f,%d\n",
                       r.scene.c_str(), r.shading.c_str(), r.tessellation, (unsigned long long)r.triangles, r.wall_ms, r.gpu_ms,
                       (unsigned long long)r.vertex_invocations, (unsigned long long)r.fragment_invocations, r.error.rmse,
                       r.error.psnr, r.error.max_err, r.error.p99_err, r.error.over_2, r.error.over_8, r.peak_err, r.centroid_px,
                       (long long)r.error.coverage_mismatch, (long long)r.error.compared, (unsigned long long)r.vertex_bytes,
-                      (unsigned long long)r.index_bytes, r.reference.c_str(), (long long)r.error.nonfinite);
+                      (unsigned long long)r.index_bytes, r.reference.c_str(), (long long)r.error.nonfinite,
+                      r.wall_ms_p10, r.wall_ms_p90, r.timed_frames);
         out += buf;
     }
     write_file(path, out);

@@ -15,6 +15,8 @@ nlohmann::json row_json(const Row& row);
 // Throws InputError naming `where` if a field is missing or has the wrong type.
 Row row_from_json(const nlohmann::json& j, const std::string& where);
 nlohmann::json stability_json(const StabilitySeries& s);
+// The rule that stopped each row's timing, for the results to say.
+nlohmann::json timing_json(const TimingRule& rule);
 
 // The contract's columns first, then the rest.
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows);

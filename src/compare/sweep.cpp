@@ -1,5 +1,6 @@
 #include "compare/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compare/reference.h"
@@ -114,29 +115,6 @@ Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, i
     row.reference = reference.kind;
     for (const PreparedObject& o : prepared.objects) row.triangles += o.mesh.triangle_count();
 
-    // Speed: without the ID attachment, which would add to the variant's own cost, and into the target
-    // a frame for the screen has (read back from nothing).
-    RenderOptions timed = options_for(variant, s, false, SHADELAB_TERM_ALL);
-    timed.mapped_target = false;
-    FrameTimes times;
-    {
-        Renderer r = create_renderer(ctx, prepared, timed);
-        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
-        // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
-        // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
-        for (const GpuMesh& m : r.gpu.meshes) {
-            row.vertex_bytes += m.vertex_bytes;
-            row.index_bytes += m.all_indices.size() * sizeof(uint32_t);
-        }
-        times = render_frames(r, s.frames + 1);
-    }
-    times.wall_ms.erase(times.wall_ms.begin());  // the first frame carries the shader JIT
-    times.gpu_ms.erase(times.gpu_ms.begin());
-    row.wall_ms = median(times.wall_ms);
-    row.gpu_ms = median(times.gpu_ms);
-    row.vertex_invocations = times.vertex_invocations;
-    row.fragment_invocations = times.fragment_invocations;
-
     shot = shoot(ctx, prepared, options_for(variant, s, true, SHADELAB_TERM_ALL), options_for(variant, s, false, SHADELAB_TERM_SPECULAR));
     row.error = compare_images(shot.color, shot.coverage, reference.shot.color, reference.shot.coverage);
     row.peak_err = peak_error(shot.highlight, reference.shot.highlight);
@@ -155,6 +133,68 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int l
             const SweepSettings& s, Shot& shot) {
     return labelled(scene.source + ", " + variant.name + " at tessellation " + std::to_string(level),
                     [&] { return measure_one(ctx, scene, variant, level, reference, s, shot); });
+}
+
+namespace {
+
+// The most memory the render targets of the configurations timed together may take: more are timed
+// in groups of as many as fit.
+constexpr size_t kTogetherBytes = size_t(512) << 20;
+
+// A renderer for speed: without the ID attachment, which would add to the variant's own cost, and into
+// the target a frame for the screen has (read back from nothing).
+Renderer timed_renderer(Context& ctx, const TimingJob& job, const SweepSettings& s) {
+    RenderOptions timed = options_for(*job.variant, s, false, SHADELAB_TERM_ALL);
+    timed.mapped_target = false;
+    return create_renderer(ctx, prepare_at_level(*job.scene, job.level), timed);
+}
+
+void time_group(Context& ctx, const std::vector<TimingJob>& jobs, const SweepSettings& s) {
+    std::vector<Renderer> renderers;
+    renderers.reserve(jobs.size());
+    const AtScopeEnd destroy{[&] { for (Renderer& r : renderers) destroy_renderer(r); }};
+    std::vector<std::vector<double>> wall(jobs.size()), gpu(jobs.size());
+    for (const TimingJob& job : jobs) {
+        renderers.push_back(labelled(job.scene->source + ", " + job.variant->name + " at tessellation " + std::to_string(job.level),
+                                     [&] { return timed_renderer(ctx, job, s); }));
+        // What the variant's meshes are, as uploaded (flat_mesh's 9 floats a vertex, the others 6): the
+        // indices counted once, though the index buffers hold them twice, for the cull (GpuMesh::first).
+        Row& row = *job.row;
+        row.vertex_bytes = row.index_bytes = 0;
+        for (const GpuMesh& m : renderers.back().gpu.meshes) {
+            row.vertex_bytes += m.vertex_bytes;
+            row.index_bytes += m.all_indices.size() * sizeof(uint32_t);
+        }
+        // The first frame carries the shader JIT: untimed. Its counts are every frame's.
+        const FrameTimes first = render_steady_frame(renderers.back());
+        row.vertex_invocations = first.vertex_invocations;
+        row.fragment_invocations = first.fragment_invocations;
+    }
+    // In rounds, a frame of each, until the rule says the frames are enough.
+    do {
+        for (size_t i = 0; i < jobs.size(); ++i) {
+            const FrameTimes t = render_steady_frame(renderers[i]);
+            wall[i].push_back(t.wall_ms.front());
+            gpu[i].push_back(t.gpu_ms.front());
+        }
+    } while (!timing_done(wall, s.timing));
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        Row& row = *jobs[i].row;
+        row.wall_ms = quantile(wall[i], 0.5);
+        row.wall_ms_p10 = quantile(wall[i], 0.1);
+        row.wall_ms_p90 = quantile(wall[i], 0.9);
+        row.gpu_ms = quantile(gpu[i], 0.5);
+        row.timed_frames = int(wall[i].size());
+    }
+}
+
+} // namespace
+
+void time_together(Context& ctx, const std::vector<TimingJob>& jobs, const SweepSettings& s) {
+    const size_t target = size_t(s.width) * s.height * (sizeof(glm::vec4) + sizeof(float));  // colour and depth
+    const size_t group = std::max<size_t>(1, kTogetherBytes / target);
+    for (size_t first = 0; first < jobs.size(); first += group)
+        time_group(ctx, {jobs.begin() + long(first), jobs.begin() + long(std::min(jobs.size(), first + group))}, s);
 }
 
 namespace {

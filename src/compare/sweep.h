@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compare/scenes.h"
+#include "compare/timing.h"
 #include "image/metrics.h"
 #include "render/renderer.h"
 
@@ -21,7 +22,7 @@ struct Variant {
 
 struct SweepSettings {
     uint32_t width = 256, height = 256;
-    int frames = 5;              // timed frames, after one untimed warm-up frame
+    TimingRule timing;           // how long each configuration is timed (time_together)
     int reference_factor = 4;    // meshes without an analytic form: phong at this many times the finest level
     int finest_level = 256;
 };
@@ -44,7 +45,9 @@ struct Row {
     std::string scene, shading;
     int tessellation = 0;
     uint64_t triangles = 0, vertex_bytes = 0, index_bytes = 0;
-    double wall_ms = 0, gpu_ms = 0;
+    double wall_ms = 0, gpu_ms = 0;           // medians of the timed frames
+    double wall_ms_p10 = 0, wall_ms_p90 = 0;  // their wall times' spread
+    int timed_frames = 0;
     uint64_t vertex_invocations = 0, fragment_invocations = 0;
     ErrorMetrics error;
     double peak_err = 0, centroid_px = 0;
@@ -54,9 +57,26 @@ struct Row {
 // The reference of `scene` for `variant`'s lighting model.
 Reference make_reference(Context& ctx, const SweepScene& scene, const Variant& variant, const SweepSettings& settings);
 
-// Measures one configuration; `shot` receives the variant's pictures.
+// Measures one configuration's accuracy; `shot` receives the variant's pictures. Its speed is
+// time_together's.
 Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, int level, const Reference& reference,
             const SweepSettings& settings, Shot& shot);
+
+// One configuration to time, `scene` at `level` in `variant`, and the row its speed goes into.
+struct TimingJob {
+    const SweepScene* scene;
+    const Variant* variant;
+    int level;
+    Row* row;
+};
+
+// Times the jobs together: after a warm-up frame of each (the shader JIT), in rounds of a frame of
+// each, until settings.timing says the frames are enough. A load on the machine that comes and goes
+// meanwhile then falls on all of them alike, where one timed after another would meet it in some and
+// not in others. Fills each row's wall_ms (the median), wall_ms_p10 and wall_ms_p90, timed_frames,
+// gpu_ms (the median), invocations (a frame's) and the bytes of its meshes. As many are timed together
+// as their render targets fit in 512 MiB; more, in groups of that many, one after another.
+void time_together(Context& ctx, const std::vector<TimingJob>& jobs, const SweepSettings& settings);
 
 // The light-arc sweep: the scene's first light rotated about the world Y axis through the eye,
 // from -arc/2 to +arc/2 degrees in `steps` steps, over the mesh at `level`.
