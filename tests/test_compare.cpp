@@ -92,8 +92,9 @@ TEST_F(CompareTest, RecommendationMeetsItsTarget) {
     ASSERT_EQ(recs.size(), 1u);
     ASSERT_TRUE(recs[0].row.has_value());
     EXPECT_LE(recs[0].row->error.rmse, target);
+    // Within the timing noise of the fastest row that meets the target.
     for (const Row& r : rows)
-        if (r.error.rmse <= target) EXPECT_LE(recs[0].row->wall_ms, r.wall_ms);
+        if (r.error.rmse <= target) EXPECT_LE(recs[0].row->wall_ms, r.wall_ms * (1 + kTimingNoise));
 }
 
 TEST_F(CompareTest, LightArcShowsGouraudPoppingAndPhongSteady) {

@@ -1,4 +1,6 @@
 // The CPU parts of `shadelab compare`: tessellation levels, mesh subdivision, the recommendation.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "compare/results.h"
@@ -73,7 +75,7 @@ Row row(const std::string& scene, const std::string& shading, double rmse, doubl
     r.scene = scene;
     r.shading = shading;
     r.error.rmse = rmse;
-    r.wall_ms = ms;
+    r.wall_ms = r.wall_ms_p10 = ms;
     r.fragment_invocations = invocations;
     r.error.compared = 1000;
     return r;
@@ -119,6 +121,67 @@ TEST(CompareRecommend, NeverAPictureThatMissesTheReference) {
     ASSERT_TRUE(recs.at(0).row);
     EXPECT_EQ(recs[0].row->shading, "phong");
     EXPECT_FALSE(recommend({none, few}, 0.01).at(0).row);
+}
+
+// A row that meets any target, at a cost (its 10th percentile) of `ms`, with `invocations` in all and
+// `triangles`.
+Row timed(const std::string& shading, int level, double ms, uint64_t invocations, uint64_t triangles) {
+    Row r = row("a", shading, 0.001, ms, invocations);
+    r.tessellation = level;
+    r.triangles = triangles;
+    return r;
+}
+
+TEST(CompareRecommend, WithinTheTimingNoiseTheFewestInvocationsWin) {
+    const double edge = 1 + kTimingNoise;
+    // Costlier by a little less than the noise, with fewer invocations: chosen, and said why.
+    auto recs = recommend({timed("gouraud", 64, 1.0, 500, 100), timed("phong", 32, edge - 0.001, 400, 50)}, 0.01);
+    EXPECT_EQ(recs.at(0).row->shading, "phong");
+    EXPECT_EQ(recs[0].reason, "2 configurations are within the timing noise of 10% of the fastest (gouraud at tessellation 64, 1.000 ms): "
+                              "the fewest invocations");
+    // A little more than the noise: the fastest.
+    recs = recommend({timed("gouraud", 64, 1.0, 500, 100), timed("phong", 32, edge + 0.001, 400, 50)}, 0.01);
+    EXPECT_EQ(recs.at(0).row->shading, "gouraud");
+    EXPECT_EQ(recs[0].reason, "the fastest; the next is 10.1% slower, past the timing noise of 10%");
+    // Equal invocations: the fewer triangles; equal in both: the first in the rows.
+    recs = recommend({timed("flat", 16, 1.0, 400, 48), timed("gouraud", 8, 1.01, 400, 12), timed("phong", 8, 1.02, 400, 14)}, 0.01);
+    EXPECT_EQ(recs.at(0).row->shading, "gouraud");
+    EXPECT_EQ(recs[0].reason, "3 configurations are within the timing noise of 10% of the fastest (flat at tessellation 16, 1.000 ms): "
+                              "the fewest triangles of those with the fewest invocations");
+    recs = recommend({timed("phong", 8, 1.02, 400, 12), timed("gouraud", 8, 1.0, 400, 12)}, 0.01);
+    EXPECT_EQ(recs.at(0).row->shading, "phong");
+    EXPECT_EQ(recs[0].reason, "2 configurations are within the timing noise of 10% of the fastest (gouraud at tessellation 8, 1.000 ms): "
+                              "the first swept of those with the fewest invocations and triangles");
+    recs = recommend({timed("phong", 8, 1.0, 400, 12)}, 0.01);
+    EXPECT_EQ(recs.at(0).reason, "the only configuration that meets the target");
+}
+
+TEST(CompareRecommend, TheCostIsThe10thPercentileNotTheMedian) {
+    // B's median is the least, but a machine busy elsewhere moves the median: by their 10th
+    // percentiles, A is the fastest and B is 20% past it.
+    Row a = timed("A", 8, 1.0, 400, 12), b = timed("B", 8, 1.2, 300, 12);
+    a.wall_ms = 1.5;
+    b.wall_ms = 1.3;
+    EXPECT_EQ(recommend({a, b}, 0.01).at(0).row->shading, "A");
+}
+
+TEST(CompareRecommend, TheNoiseIsMeasuredFromTheFastestThatMeetsTheTarget) {
+    // A chain, each within the noise of the next but the ends not of each other: costs 1.00, 1.08 and
+    // 1.16 ms, the costlier with fewer invocations. Row by row, a choice would end on whichever the
+    // order left last; held to the fastest, B (within 10% of A, with fewer invocations than A) wins in
+    // every order, and C (16% from A) never does.
+    std::vector<Row> rows = {timed("A", 8, 1.00, 300, 10), timed("B", 8, 1.08, 200, 10), timed("C", 8, 1.16, 100, 10),
+                             row("a", "fast-but-wrong", 0.5, 0.5, 1)};  // no band from a row that misses the target
+    const auto by_name = [](const Row& x, const Row& y) { return x.shading < y.shading; };
+    std::sort(rows.begin(), rows.end(), by_name);
+    int orders = 0;
+    do {
+        const auto recs = recommend(rows, 0.01);
+        ASSERT_EQ(recs.size(), 1u);
+        EXPECT_EQ(recs[0].row->shading, "B");
+        ++orders;
+    } while (std::next_permutation(rows.begin(), rows.end(), by_name));
+    EXPECT_EQ(orders, 24);
 }
 
 TEST(CompareResults, RowsRoundTripThroughJson) {

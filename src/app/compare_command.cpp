@@ -134,12 +134,14 @@ void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, 
 void print_recommendation(const std::vector<Recommendation>& recs, double target) {
     std::printf("cheapest configuration with RMSE <= %g:\n", target);
     for (const Recommendation& r : recs) {
-        if (r.row)
-            std::printf("  %-16s %s at tessellation %d (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(),
-                        r.row->shading.c_str(), r.row->tessellation, r.row->error.rmse, r.row->wall_ms,
-                        (unsigned long long)r.row->triangles);
-        else
+        if (r.row) {
+            std::printf("  %-16s %s at tessellation %d (RMSE %.5f, %.3f ms/frame, %.3f at the 10th percentile, %llu triangles)\n",
+                        r.scene.c_str(), r.row->shading.c_str(), r.row->tessellation, r.row->error.rmse, r.row->wall_ms,
+                        r.row->wall_ms_p10, (unsigned long long)r.row->triangles);
+            std::printf("  %-16s %s\n", "", r.reason.c_str());
+        } else {
             std::printf("  %-16s none of the swept configurations meets the target\n", r.scene.c_str());
+        }
     }
 }
 

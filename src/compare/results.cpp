@@ -1,5 +1,7 @@
 #include "compare/results.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -107,35 +109,99 @@ void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) 
     write_file(path, out);
 }
 
-std::vector<Recommendation> recommend(const std::vector<Row>& rows, double target) {
-    std::vector<Recommendation> out;
-    std::map<std::string, size_t> index;
-    for (const Row& r : rows) {
-        if (!index.count(r.scene)) {
-            index[r.scene] = out.size();
-            out.push_back({r.scene, std::nullopt});
-        }
-        // A picture with NaN or Inf in it is broken, however small its error elsewhere. So is one that
-        // covers the reference's pixels in fewer places than it misses them or adds others: its RMSE,
-        // over the few pixels both cover, says nothing (a variant that discards every pixel compared
-        // none, at RMSE 0, and was recommended; so was a camera inside the object).
-        if (!(r.error.rmse <= target) || r.error.nonfinite > 0 || r.error.compared <= r.error.coverage_mismatch) continue;
-        std::optional<Row>& best = out[index[r.scene]].row;
-        const auto cost = [](const Row& x) { return x.vertex_invocations + x.fragment_invocations; };
-        if (!best || r.wall_ms < best->wall_ms || (r.wall_ms == best->wall_ms && cost(r) < cost(*best))) best = r;
+namespace {
+
+// A picture with NaN or Inf in it is broken, however small its error elsewhere. So is one that covers
+// the reference's pixels in fewer places than it misses them or adds others: its RMSE, over the few
+// pixels both cover, says nothing (a variant that discards every pixel compared none, at RMSE 0, and
+// was recommended; so was a camera inside the object).
+bool meets(const Row& r, double target) {
+    return r.error.rmse <= target && r.error.nonfinite <= 0 && r.error.compared > r.error.coverage_mismatch;
+}
+
+uint64_t invocations(const Row& r) { return r.vertex_invocations + r.fragment_invocations; }
+
+// Its frame times' kCostQuantile, which time_together settles.
+static_assert(kCostQuantile == 0.1, "a row's cost is its wall_ms_p10");
+double cost(const Row& r) { return r.wall_ms_p10; }
+
+std::string named(const Row& r) { return r.shading + " at tessellation " + std::to_string(r.tessellation); }
+
+// "10%", "10.1%", "250%": to a tenth below 100%, unless whole.
+std::string percent(double ratio) {
+    const double v = 100 * ratio;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, v >= 100 || v == std::floor(v) ? "%.0f%%" : "%.1f%%", v);
+    return buf;
+}
+
+// The recommendation among `meeting` (in the order of the rows, none empty), and why.
+Recommendation choose(const std::string& scene, const std::vector<const Row*>& meeting) {
+    const double noise = kTimingNoise;
+    const Row* fastest = *std::min_element(meeting.begin(), meeting.end(), [](const Row* a, const Row* b) { return cost(*a) < cost(*b); });
+    std::vector<const Row*> within;
+    for (const Row* r : meeting)
+        if (cost(*r) <= cost(*fastest) * (1 + noise)) within.push_back(r);
+    // min_element keeps the first of equals: the first in the rows.
+    const auto fewer = [](const Row* a, const Row* b) {
+        return std::pair(invocations(*a), a->triangles) < std::pair(invocations(*b), b->triangles);
+    };
+    const Row* best = *std::min_element(within.begin(), within.end(), fewer);
+    std::string reason;
+    if (meeting.size() == 1) {
+        reason = "the only configuration that meets the target";
+    } else if (within.size() == 1) {
+        double next = INFINITY;
+        for (const Row* r : meeting)
+            if (r != best) next = std::min(next, cost(*r));
+        reason = "the fastest; the next is " + percent(next / cost(*best) - 1) + " slower, past the timing noise of " + percent(noise);
+    } else {
+        // What decided among those within the noise: the invocations, else the triangles, else the order.
+        const auto ties = [&](auto key) { return std::count_if(within.begin(), within.end(), [&](const Row* r) { return key(*r) == key(*best); }); };
+        const std::string by = ties([](const Row& r) { return invocations(r); }) == 1 ? "the fewest invocations"
+                               : ties([](const Row& r) { return std::pair(invocations(r), r.triangles); }) == 1
+                                   ? "the fewest triangles of those with the fewest invocations"
+                                   : "the first swept of those with the fewest invocations and triangles";
+        char ms[32];
+        std::snprintf(ms, sizeof ms, "%.3f ms", cost(*fastest));
+        reason = std::to_string(within.size()) + " configurations are within the timing noise of " + percent(noise) + " of the fastest (" +
+                 (best == fastest ? "this one" : named(*fastest) + ", " + ms) + "): " + by;
     }
+    return {scene, *best, reason};
+}
+
+} // namespace
+
+std::vector<Recommendation> recommend(const std::vector<Row>& rows, double target) {
+    std::vector<std::string> scenes;
+    std::map<std::string, std::vector<const Row*>> meeting;
+    for (const Row& r : rows) {
+        if (!meeting.count(r.scene)) scenes.push_back(r.scene);
+        std::vector<const Row*>& m = meeting[r.scene];  // made for a scene where none meets the target too
+        if (meets(r, target)) m.push_back(&r);
+    }
+    std::vector<Recommendation> out;
+    for (const std::string& scene : scenes)
+        out.push_back(meeting[scene].empty() ? Recommendation{scene, std::nullopt, "none of the swept configurations meets the target"}
+                                             : choose(scene, meeting[scene]));
     return out;
 }
 
 nlohmann::json recommendation_json(const std::vector<Recommendation>& recs, double target) {
-    nlohmann::json j = {{"target_rmse", target}, {"rule", "per scene, the least wall_ms (then invocations) with rmse <= target and no NaN or Inf pixel"}};
+    nlohmann::json j = {{"target_rmse", target},
+                        {"timing_noise", kTimingNoise},
+                        {"rule", "per scene, of the rows with rmse <= target and no NaN or Inf pixel, those whose wall_ms_p10 is within "
+                                 "timing_noise of the least; of those the fewest invocations, then triangles, then the first swept"}};
     nlohmann::json scenes = nlohmann::json::object();
     for (const Recommendation& r : recs)
         scenes[r.scene] = r.row ? nlohmann::json{{"shading", r.row->shading},
                                                  {"tessellation", r.row->tessellation},
                                                  {"rmse", r.row->error.rmse},
                                                  {"wall_ms", r.row->wall_ms},
-                                                 {"triangles", r.row->triangles}}
+                                                 {"wall_ms_p10", r.row->wall_ms_p10},
+                                                 {"wall_ms_p90", r.row->wall_ms_p90},
+                                                 {"triangles", r.row->triangles},
+                                                 {"reason", r.reason}}
                                 : nlohmann::json(nullptr);
     j["scenes"] = scenes;
     return j;

@@ -21,12 +21,21 @@ nlohmann::json timing_json(const TimingRule& rule);
 // The contract's columns first, then the rest.
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows);
 
-// Per scene, the cheapest row (by wall time, then by vertex + fragment invocations) whose RMSE is at
-// most `target`, with no non-finite pixel, and more pixels compared than covered by one image only;
-// nothing for a scene where no row meets it.
+// Two costs (a row's wall_ms_p10, timing.h's kCostQuantile) within this ratio of each other, the
+// larger at most 1 + kTimingNoise times the smaller, are within the timing noise: how far the cost of one
+// configuration against another's moved between sweeps on a loaded machine
+// (docs/drafts/issue-28-timing.md).
+constexpr double kTimingNoise = 0.10;
+
+// Per scene, among the rows whose RMSE is at most `target`, with no non-finite pixel, and more pixels
+// compared than covered by one image only: those within the timing noise of the one that costs least,
+// and of those the one with the fewest vertex + fragment invocations, then the fewest triangles, then
+// the first in `rows`. Each is held to the one least cost, so the choice depends on the order of the
+// rows only in that last tie. Nothing for a scene where no row meets the target.
 struct Recommendation {
     std::string scene;
     std::optional<Row> row;
+    std::string reason;  // how the row was chosen, in words
 };
 std::vector<Recommendation> recommend(const std::vector<Row>& rows, double target);
 nlohmann::json recommendation_json(const std::vector<Recommendation>& recs, double target);
