@@ -57,6 +57,13 @@ def pareto(rows):
     return front
 
 
+def spread(rows):
+    """The bars from each median to its frames' 10th and 90th percentiles; none for results without them."""
+    lo = [r["wall_ms"] - r.get("wall_ms_p10", r["wall_ms"]) for r in rows]
+    hi = [r.get("wall_ms_p90", r["wall_ms"]) - r["wall_ms"] for r in rows]
+    return [lo, hi]
+
+
 def slope(rows):
     xs = [math.log(r["triangles"]) for r in rows if r["rmse"] > 0]
     ys = [math.log(r["rmse"]) for r in rows if r["rmse"] > 0]
@@ -93,16 +100,18 @@ def chart_error_vs_time(doc, out):
     fig, axes = grid(len(scenes))
     for ax, (scene, rows) in zip(axes, scenes.items()):
         for name, s in series(rows).items():
-            ax.plot([r["wall_ms"] for r in s], [floor_err(r["rmse"]) for r in s], "o-", color=colour(name), label=name, ms=4)
+            ax.errorbar([r["wall_ms"] for r in s], [floor_err(r["rmse"]) for r in s], xerr=spread(s), fmt="o-", color=colour(name),
+                        label=name, ms=4, elinewidth=0.8, capsize=2)
         front = pareto(rows)
         ax.step([p[0] for p in front], [p[1] for p in front], "k--", where="post", lw=1, label="Pareto frontier")
         ax.set_yscale("log")
         ax.set_title(scene)
-        ax.set_xlabel("wall-clock ms per frame")
+        ax.set_xlabel("wall-clock ms per frame (median)")
         ax.set_ylabel("RMSE (linear)")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=7)
-    title(fig, f"Error against time per frame ({doc.get('width')}x{doc.get('height')}, {doc.get('device', '')})")
+    title(fig, f"Error against time per frame ({doc.get('width')}x{doc.get('height')}, {doc.get('device', '')}); "
+               "bars from the 10th percentile of the frames (the cost that ranks them) to the 90th")
     save(fig, out, "error_vs_time")
 
 
@@ -166,7 +175,7 @@ def fmt(v, digits=4):
     return html.escape(str(v))
 
 
-COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "gpu_ms", "vertex_invocations",
+COLUMNS = ["scene", "shading", "tessellation", "triangles", "wall_ms", "wall_ms_p10", "wall_ms_p90", "timed_frames", "gpu_ms", "vertex_invocations",
            "fragment_invocations", "rmse", "psnr", "max_err", "p99_err", "over_2", "over_8", "peak_err",
            "centroid_px", "coverage_mismatch", "nonfinite_pixels"]
 
@@ -178,6 +187,16 @@ def strip(out, r):
     return f"<div class='strip'><h4>{html.escape(r['scene'])}: {html.escape(r['shading'])} at tessellation {r['tessellation']}, RMSE {r['rmse']:.4g}, peak error {r['peak_err']:.3g}</h4>{cells}</div>"
 
 
+def timing_text(doc):
+    t = doc.get("timing")
+    if not t:
+        return f"median of {doc.get('frames')} frames after a warm-up"
+    return (f"median frame time after a warm-up; each scene's configurations timed together, a frame of each a round, until "
+            f"every one's 10th percentile (its cost, which ranks it) is known to &plusmn;{100 * t['spread']:g}%, with at least "
+            f"{t['min_frames']} rounds and at most {t['max_frames']} or {t['max_ms']:g} ms of frames per configuration "
+            f"(timed_frames says how many)")
+
+
 def report(doc, out, charts):
     rows = doc["rows"]
     parts = [f"<!doctype html><meta charset='utf-8'><title>shadelab compare</title><style>"
@@ -186,7 +205,7 @@ def report(doc, out, charts):
              ".chart img{width:100%;image-rendering:auto}.strip{display:flex;flex-wrap:wrap;gap:8px;align-items:flex-start}"
              ".strip h4{width:100%;margin:8px 0 0}figure{margin:0}</style>",
              "<h1>shadelab compare</h1>",
-             f"<p>{doc.get('width')}x{doc.get('height')} pixels, median of {doc.get('frames')} frames after a warm-up, "
+             f"<p>{doc.get('width')}x{doc.get('height')} pixels, {timing_text(doc)}, "
              f"on {html.escape(str(doc.get('device', '')))}. Errors are linear float, on pixels both images cover; "
              "silhouette differences are counted apart (coverage_mismatch). Heat maps: black = 0, red, yellow, white = 0.1 "
              "and more; blue = covered in one image only; magenta = NaN or Inf (nonfinite_pixels, each counted as error 1, "
@@ -202,6 +221,8 @@ def report(doc, out, charts):
         parts.append(f"<h2>Recommendation (RMSE &le; {rec['target_rmse']})</h2><ul>")
         for scene, r in rec["scenes"].items():
             text = f"{r['shading']} at tessellation {r['tessellation']} (RMSE {r['rmse']:.4g}, {r['wall_ms']:.3f} ms, {r['triangles']} triangles)" if r else "no swept configuration meets the target"
+            if r and r.get("reason"):
+                text += f": {r['reason']}"
             parts.append(f"<li><b>{html.escape(scene)}</b>: {html.escape(text)}</li>")
         parts.append("</ul>")
     if charts:
@@ -225,7 +246,7 @@ def report(doc, out, charts):
             parts.append(strip(out, ranked[0]).replace("<h4>", "<h4>best, ", 1))
     parts.append("<h2>All configurations</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in COLUMNS) + "</tr>")
     for r in rows:
-        parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")
+        parts.append("<tr>" + "".join(f"<td>{fmt(r.get(c, ''))}</td>" for c in COLUMNS) + "</tr>")
     parts.append("</table>")
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write("\n".join(parts))
