@@ -1,5 +1,5 @@
-// When `compare` stops timing a scene's configurations, and the order statistics it reads: on frame
-// times made by hand, never on a clock.
+// When `compare` stops timing a configuration, and the order statistics it reads: on frame times made
+// by hand, never on a clock.
 #include <cmath>
 #include <vector>
 
@@ -68,21 +68,21 @@ std::vector<double> frames(size_t n, double fast, double slow) {
     return v;
 }
 
-TEST(TimingRule, StopsOnceEveryCostIsSettled) {
+TEST(TimingRule, StopsOnceTheCostIsSettled) {
     TimingRule rule;
     rule.min_frames = 1;
     rule.max_ms = 1e9;
-    // Two configurations whose fastest fifth is steady: their 10th percentiles are settled as soon as
-    // there is an interval at all, at 53 frames, however the rest of their frames stray.
-    EXPECT_FALSE(timing_done({frames(52, 1.0, 9.0), frames(52, 2.0, 3.0)}, rule));
-    EXPECT_TRUE(timing_done({frames(53, 1.0, 9.0), frames(53, 2.0, 3.0)}, rule));
-    // One whose 10th percentile is not holds both back: of its 11 fastest frames, 5 take 1.0 ms and 6
-    // take 1.1, so the interval (ranks 1 and 11) spans 1.0 to 1.1 about 1.1, a spread of 4.5%.
+    // Frames whose fastest fifth is steady: the 10th percentile is settled as soon as there is an
+    // interval at all, at 53 frames, however the rest of the frames stray.
+    EXPECT_FALSE(timing_done(frames(52, 1.0, 9.0), rule));
+    EXPECT_TRUE(timing_done(frames(53, 1.0, 9.0), rule));
+    // Of these 11 fastest frames, 5 take 1.0 ms and 6 take 1.1, so the interval (ranks 1 and 11) spans
+    // 1.0 to 1.1 about the 10th percentile's 1.1: a spread of 4.5%.
     std::vector<double> unsettled = frames(53, 1.0, 9.0);
     for (size_t i = 0; i < unsettled.size(); i += 10) unsettled[i] = 1.1;
-    EXPECT_FALSE(timing_done({unsettled, frames(53, 2.0, 3.0)}, rule));
+    EXPECT_FALSE(timing_done(unsettled, rule));
     rule.spread = 0.05;
-    EXPECT_TRUE(timing_done({unsettled, frames(53, 2.0, 3.0)}, rule));
+    EXPECT_TRUE(timing_done(unsettled, rule));
 }
 
 TEST(TimingRule, NeverStopsBeforeTheLeastFrames) {
@@ -90,11 +90,11 @@ TEST(TimingRule, NeverStopsBeforeTheLeastFrames) {
     rule.min_frames = 60;
     rule.max_frames = 10;  // the least count wins over every cap
     rule.max_ms = 1;
-    EXPECT_FALSE(timing_done({std::vector<double>(59, 1.0)}, rule));
-    EXPECT_TRUE(timing_done({std::vector<double>(60, 1.0)}, rule));
+    EXPECT_FALSE(timing_done(std::vector<double>(59, 1.0), rule));
+    EXPECT_TRUE(timing_done(std::vector<double>(60, 1.0), rule));
 }
 
-TEST(TimingRule, CostsThatDoNotSettleStopAtACap) {
+TEST(TimingRule, ACostThatDoesNotSettleStopsAtACap) {
     // Frames of 1.0, 1.1, ... 1.9 ms in turn: the 10th percentile's interval (ranks 4 and 17 of 99 or
     // 100) spans 1.0 to 1.1, a spread of 4.6%, past the 1% asked.
     TimingRule rule;
@@ -103,14 +103,13 @@ TEST(TimingRule, CostsThatDoNotSettleStopAtACap) {
     rule.max_frames = 100;
     std::vector<double> v;
     for (int i = 0; i < 100; ++i) v.push_back(1.0 + 0.1 * (i % 10));
-    EXPECT_FALSE(timing_done({std::vector<double>(v.begin(), v.begin() + 99)}, rule));
-    EXPECT_TRUE(timing_done({v}, rule));
-    // max_ms is per configuration: two configurations of 2 ms frames stop at 2 x 30 ms, after 15 frames.
+    EXPECT_FALSE(timing_done({v.begin(), v.begin() + 99}, rule));
+    EXPECT_TRUE(timing_done(v, rule));
+    // 30 ms of frames: 15 of 2 ms.
     rule.max_frames = 1000;
     rule.max_ms = 30;
-    EXPECT_FALSE(timing_done({std::vector<double>(14, 2.0), std::vector<double>(14, 2.0)}, rule));
-    EXPECT_TRUE(timing_done({std::vector<double>(15, 2.0), std::vector<double>(15, 2.0)}, rule));
-    EXPECT_TRUE(timing_done({}, rule));  // nothing to time
+    EXPECT_FALSE(timing_done(std::vector<double>(14, 2.0), rule));
+    EXPECT_TRUE(timing_done(std::vector<double>(15, 2.0), rule));
 }
 
 } // namespace

@@ -193,7 +193,7 @@ def timing_text(doc):
         return f"median of {doc.get('frames')} frames after a warm-up"
     return (f"median frame time after a warm-up; each scene's configurations timed together, a frame of each a round, until "
             f"every one's 10th percentile (its cost, which ranks it) is known to &plusmn;{100 * t['spread']:g}%, with at least "
-            f"{t['min_frames']} rounds and at most {t['max_frames']} or {t['max_ms']:g} ms of frames per configuration "
+            f"{t['min_frames']} frames and at most {t['max_frames']} or {t['max_ms']:g} ms of frames per configuration "
             f"(timed_frames says how many)")
 
 

@@ -22,9 +22,8 @@ nlohmann::json timing_json(const TimingRule& rule);
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows);
 
 // Two costs (a row's wall_ms_p10, timing.h's kCostQuantile) within this ratio of each other, the
-// larger at most 1 + kTimingNoise times the smaller, are within the timing noise: how far the cost of one
-// configuration against another's moved between sweeps on a loaded machine
-// (docs/drafts/issue-28-timing.md).
+// larger at most 1 + kTimingNoise times the smaller, are within the timing noise: how far the cost of
+// one configuration against another's of a like cost moves between sweeps on a loaded machine.
 constexpr double kTimingNoise = 0.10;
 
 // Per scene, among the rows whose RMSE is at most `target`, with no non-finite pixel, and more pixels

@@ -170,14 +170,19 @@ void time_group(Context& ctx, const std::vector<TimingJob>& jobs, const SweepSet
         row.vertex_invocations = first.vertex_invocations;
         row.fragment_invocations = first.fragment_invocations;
     }
-    // In rounds, a frame of each, until the rule says the frames are enough.
-    do {
+    // In rounds, a frame of each that the rule does not yet call timed enough.
+    std::vector<bool> done(jobs.size(), false);
+    for (size_t left = jobs.size(); left > 0;)
         for (size_t i = 0; i < jobs.size(); ++i) {
+            if (done[i]) continue;
             const FrameTimes t = render_steady_frame(renderers[i]);
             wall[i].push_back(t.wall_ms.front());
             gpu[i].push_back(t.gpu_ms.front());
+            if (timing_done(wall[i], s.timing)) {
+                done[i] = true;
+                --left;
+            }
         }
-    } while (!timing_done(wall, s.timing));
     for (size_t i = 0; i < jobs.size(); ++i) {
         Row& row = *jobs[i].row;
         row.wall_ms = quantile(wall[i], 0.5);

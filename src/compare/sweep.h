@@ -71,11 +71,13 @@ struct TimingJob {
 };
 
 // Times the jobs together: after a warm-up frame of each (the shader JIT), in rounds of a frame of
-// each, until settings.timing says the frames are enough. A load on the machine that comes and goes
-// meanwhile then falls on all of them alike, where one timed after another would meet it in some and
-// not in others. Fills each row's wall_ms (the median), wall_ms_p10 and wall_ms_p90, timed_frames,
-// gpu_ms (the median), invocations (a frame's) and the bytes of its meshes. As many are timed together
-// as their render targets fit in 512 MiB; more, in groups of that many, one after another.
+// each, each until settings.timing says its frames are enough. A load on the machine that comes and
+// goes meanwhile then falls on all of them alike, where one timed after another would meet it in some
+// and not in others; configurations of a like cost, which the recommendation must tell apart, leave
+// the rounds at about the same time. Fills each row's wall_ms (the median), wall_ms_p10 and
+// wall_ms_p90, timed_frames, gpu_ms (the median), invocations (a frame's) and the bytes of its meshes.
+// As many are timed together as their render targets fit in 512 MiB; more, in groups of that many,
+// one after another.
 void time_together(Context& ctx, const std::vector<TimingJob>& jobs, const SweepSettings& settings);
 
 // The light-arc sweep: the scene's first light rotated about the world Y axis through the eye,

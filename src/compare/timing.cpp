@@ -32,15 +32,12 @@ double quantile_spread(std::vector<double> v, double q) {
     return (v[r.high - 1] - v[r.low - 1]) / (2 * at);
 }
 
-bool timing_done(const std::vector<std::vector<double>>& frames, const TimingRule& rule) {
-    if (frames.empty()) return true;
-    const int rounds = int(frames.front().size());
-    if (rounds < rule.min_frames) return false;
-    if (rounds >= rule.max_frames) return true;
-    double spent = 0;
-    for (const std::vector<double>& f : frames) spent = std::accumulate(f.begin(), f.end(), spent);
-    if (spent >= rule.max_ms * double(frames.size())) return true;
-    return std::all_of(frames.begin(), frames.end(), [&](const std::vector<double>& f) { return quantile_spread(f, kCostQuantile) <= rule.spread; });
+bool timing_done(const std::vector<double>& wall_ms, const TimingRule& rule) {
+    const int frames = int(wall_ms.size());
+    if (frames < rule.min_frames) return false;
+    if (frames >= rule.max_frames) return true;
+    if (std::accumulate(wall_ms.begin(), wall_ms.end(), 0.0) >= rule.max_ms) return true;
+    return quantile_spread(wall_ms, kCostQuantile) <= rule.spread;
 }
 
 } // namespace shadelab

@@ -7,18 +7,18 @@
 namespace shadelab {
 
 // The quantile of a configuration's frame times that is its cost (recommend ranks by it): the 10th
-// percentile. The frames near it are those the machine's other work left alone; the median moves with
-// that work, by more than configurations of a like cost differ (docs/drafts/issue-28-timing.md).
+// percentile. The frames near it are those the machine's other work left alone; on a loaded machine
+// the median moves with that work, by more than configurations of a like cost differ.
 constexpr double kCostQuantile = 0.1;
 
-// Configurations timed together get a frame each a round (time_together). Timing stops after the
-// first round at which one of these holds, and never before min_frames rounds: every configuration's
-// cost is settled (quantile_spread of kCostQuantile at most `spread`), max_frames rounds have been
-// timed, or the timed frames have taken max_ms times the number of configurations in all.
+// Configurations timed together get a frame each a round (time_together), each until the first frame
+// after which one of these holds for it, and never before min_frames: its cost is settled
+// (quantile_spread of kCostQuantile at most `spread`), it has max_frames frames, or its frames have
+// taken max_ms in all.
 struct TimingRule {
     int min_frames = 5;
     int max_frames = 2000;
-    double max_ms = 100;
+    double max_ms = 200;
     double spread = 0.01;
 };
 
@@ -39,8 +39,7 @@ Ranks quantile_interval(size_t n, double q);
 // the quantile is not positive.
 double quantile_spread(std::vector<double> values, double q);
 
-// Whether `frames`, the frame times of each configuration timed together (as many of each), are
-// enough under `rule`.
-bool timing_done(const std::vector<std::vector<double>>& frames, const TimingRule& rule);
+// Whether `wall_ms`, the frame times of one configuration so far, are enough under `rule`.
+bool timing_done(const std::vector<double>& wall_ms, const TimingRule& rule);
 
 } // namespace shadelab
