@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -28,7 +29,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels for primitives (default 8,16,32,64,128,256)");
     cmd->add_option("--details", a.details, "Comma-separated shares of the authored triangles for meshes from files (default 1,1/2,...,1/64)");
     cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
-    cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Least timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
     cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->capture_default_str();
     cmd->add_option("--sweep-light", a.sweep_light, "Light-arc steps for the stability sweep (0: none)")->check(CLI::Range(0, 100000))->capture_default_str();
@@ -159,21 +160,18 @@ void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, 
     if (charts) draw_charts(out);
 }
 
-// "tessellation 16", "detail 1/4" or both, as the row has them.
-std::string row_level(const Row& r) {
-    std::string out = r.tessellation ? "tessellation " + std::to_string(r.tessellation) : "";
-    if (r.detail != 0) out += (out.empty() ? "" : ", ") + std::string("detail ") + share_text(r.detail);
-    return out;
-}
 
 void print_recommendation(const std::vector<Row>& rows, double target) {
     std::printf("cheapest configuration with RMSE <= %g:\n", target);
     for (const Recommendation& r : recommend(rows, target)) {
-        if (r.row)
-            std::printf("  %-16s %s at %s (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(), r.row->shading.c_str(),
-                        row_level(*r.row).c_str(), r.row->error.rmse, r.row->wall_ms, (unsigned long long)r.row->triangles);
-        else
+        if (r.row) {
+            std::printf("  %-16s %s at %s (RMSE %.5f, %.3f ms/frame, %.3f at the 10th percentile, %llu triangles)\n", r.scene.c_str(),
+                        r.row->shading.c_str(), level_text(*r.row).c_str(), r.row->error.rmse, r.row->wall_ms, r.row->wall_ms_p10,
+                        (unsigned long long)r.row->triangles);
+            std::printf("  %-16s %s\n", "", r.reason.c_str());
+        } else {
             std::printf("  %-16s none of the swept configurations meets the target\n", r.scene.c_str());
+        }
     }
     // For meshes from files, the level of detail each variant needs: the question their axis answers.
     bool header = false;
@@ -283,10 +281,12 @@ int run_merge(const CompareArgs& a) {
             const Row& r = rows.back();
             const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation, r.detail), file.string());
             if (!added)
-                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at " + row_level(r) + " is also in " + it->second +
+                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at " + level_text(r) + " is also in " + it->second +
                                  " (a shard named twice?)");
             all_rows.push_back(j);
-            all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
+            // A row from before the count gets its 0, and one from before the spread its median for both ends.
+            const nlohmann::json read = row_json(r);
+            for (const char* key : {"nonfinite_pixels", "wall_ms_p10", "wall_ms_p90", "timed_frames"}) all_rows.back()[key] = read[key];
         }
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
@@ -328,7 +328,7 @@ int run_compare(const CompareArgs& a) {
     if (!a.merge.empty()) return run_merge(a);
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
-    settings.frames = a.frames;
+    settings.timing.min_frames = a.frames;
     const std::vector<Variant> variants = parse_variants(a);
     const std::vector<int> levels = parse_levels(a.tessellations);
     const std::vector<double> details = parse_details(a.details);
@@ -385,7 +385,9 @@ int run_compare(const CompareArgs& a) {
         const AtScopeEnd close{[&] { destroy_context(ctx); }};
         device = ctx.properties.deviceName;
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
-        const size_t total = mine.size() + (stability ? 1 : 0);
+        std::set<size_t> timed;  // the scenes with a configuration here: each is timed, after its accuracy, as one more step
+        for (const Config& c : mine) timed.insert(c.scene);
+        const size_t total = mine.size() + timed.size() + (stability ? 1 : 0);
         size_t done = 0;
         for (const Config& c : mine) {
             const SweepScene& scene = scenes[c.scene];
@@ -414,6 +416,17 @@ int run_compare(const CompareArgs& a) {
             rows.push_back(std::move(row));
             ++done;
         }
+        // Speed: each scene's configurations timed together (time_together), rows[i] being mine[i]'s.
+        for (size_t s : timed) {
+            std::vector<TimingJob> jobs;
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) jobs.push_back({&scenes[s], &variants[mine[i].variant], mine[i].level, &rows[i]});
+            progress(a.quiet, done, total, "timing " + scenes[s].name);
+            time_together(ctx, jobs, settings);
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) row_docs[i].update(row_json(rows[i]));
+            ++done;
+        }
         if (stability) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
@@ -438,7 +451,8 @@ int run_compare(const CompareArgs& a) {
     nlohmann::json doc = {{"device", device},
                           {"width", settings.width},
                           {"height", settings.height},
-                          {"frames", settings.frames},
+                          {"frames", settings.timing.min_frames},
+                          {"timing", timing_json(settings.timing)},
                           {"tessellations", levels},
                           {"details", details},
                           {"scenes", scene_names},
