@@ -56,6 +56,7 @@ shadelab_warnings(shadelab_input)
 add_library(shadelab_core STATIC
   src/shading/lighting.cpp
   src/shading/oracle.cpp
+  src/shading/probe.cpp
   src/image/image.cpp
   src/image/metrics.cpp
   src/gpu/context.cpp

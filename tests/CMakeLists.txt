@@ -33,6 +33,7 @@ add_executable(shadelab_unit_tests
   test_back_faces.cpp
   test_optimize.cpp
   test_lod.cpp
+  test_probe.cpp
   test_bench.cpp
   test_framing.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)

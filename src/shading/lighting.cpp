@@ -34,8 +34,12 @@ glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P) {
     return glm::dvec3(light.position) - P * light.position.w;
 }
 
-glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                      const Material& material, bool blinn, uint32_t terms) {
+namespace {
+
+// The model, once for both entry points: `each` sees every light's terms as they are added.
+template <class EachLight>
+glm::dvec3 model(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                 const Material& material, bool blinn, uint32_t terms, EachLight&& each) {
     const glm::dvec3 ma = material.ambient;
     const glm::dvec3 md = material.diffuse;
     const glm::dvec3 ms = material.specular;
@@ -50,28 +54,48 @@ glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3
         const glm::dvec3 ls = light.ls;
         const glm::dvec3 to_light = light_vector(light, P);
         const glm::dvec3 L = safe_normalize(to_light);
+        TermsOfLight t;
+        t.L = L;
         // The textbook's unit vectors for every variant: the shader takes its cosines from vectors it
         // never normalises instead (shaders/lighting.glsl), and the tests check it against these.
         const double NdotL = glm::dot(unit_N, L);
+        t.NdotL = NdotL;
+        t.R = 2.0 * NdotL * unit_N - L;
+        t.H = safe_normalize(L + V);
+        t.VdotR = glm::dot(V, t.R);
+        t.NdotH = glm::dot(unit_N, t.H);
         if (terms & SHADELAB_TERM_AMBIENT)
-            I += la * ma;
+            t.ambient = la * ma;
         if (NdotL > 0.0) {
             if (terms & SHADELAB_TERM_DIFFUSE)
-                I += ld * md * NdotL;
+                t.diffuse = ld * md * NdotL;
             if (terms & SHADELAB_TERM_SPECULAR) {
-                double base;
-                if (blinn) {
-                    const glm::dvec3 H = safe_normalize(L + V);
-                    base = glm::dot(unit_N, H);
-                } else {
-                    const glm::dvec3 R = 2.0 * NdotL * unit_N - L;
-                    base = glm::dot(V, R);
-                }
-                I += ls * ms * specular_power(base, n);
+                const double base = blinn ? t.NdotH : t.VdotR;
+                t.power = specular_power(base, n);
+                t.specular = ls * ms * t.power;
             }
         }
+        I += t.ambient + t.diffuse + t.specular;
+        each(t);
     }
     return I;
+}
+
+} // namespace
+
+glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                      const Material& material, bool blinn, uint32_t terms) {
+    return model(P, N, eye, lights, material, blinn, terms, [](const TermsOfLight&) {});
+}
+
+Evaluation evaluate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                    const Material& material, bool blinn, uint32_t terms) {
+    Evaluation e;
+    e.P = P;
+    e.N = safe_normalize(N);
+    e.V = safe_normalize(eye - P);
+    e.sum = model(P, N, eye, lights, material, blinn, terms, [&](const TermsOfLight& t) { e.lights.push_back(t); });
+    return e;
 }
 
 } // namespace shadelab

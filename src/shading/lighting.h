@@ -33,4 +33,25 @@ glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P);
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
                       const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL);
 
+// One light's part of the model at a point, as illuminate() takes it.
+struct TermsOfLight {
+    glm::dvec3 L{0.0};  // unit, to the light
+    glm::dvec3 R{0.0};  // 2(N.L)N - L (Phong's)
+    glm::dvec3 H{0.0};  // normalize(L + V) (Blinn-Phong's)
+    double NdotL = 0, VdotR = 0, NdotH = 0;
+    double power = 0;  // max(V.R, 0)^n, or max(N.H, 0)^n for Blinn-Phong; 0 where N.L <= 0
+    glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};  // 0 where the term is off (terms)
+};
+
+// The model at one point with each term kept: the lighting probe's account of a pixel.
+struct Evaluation {
+    glm::dvec3 P{0.0};  // world position
+    glm::dvec3 N{0.0};  // unit world normal
+    glm::dvec3 V{0.0};  // unit, to the eye
+    std::vector<TermsOfLight> lights;
+    glm::dvec3 sum{0.0};  // illuminate()'s value, exactly: the same code computes both
+};
+Evaluation evaluate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
+                    const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL);
+
 } // namespace shadelab
