@@ -19,10 +19,14 @@ TEST_F(GpuTest, BenchCountsTheCpuTimeOfEveryThread) {
     ASSERT_GT(r.gpu_ms.median, 0.0);
     // On lavapipe the device is the CPU: between a frame's two timestamps lavapipe's own threads (its
     // queue thread, then its two rasterisers) are running, so the process's CPU time per frame is
-    // above the GPU time (1.8 times it here, alone on the machine). The main thread alone, recording
-    // and submitting with the validation layer on, is 0.17 times it; 0.5 leaves room for a test
-    // running beside this one on the same two cores, which stretches the frame but not its CPU time.
-    EXPECT_GT(r.cpu_ms, 0.5 * r.gpu_ms.median);
+    // several times the recording thread's own (6 to 10 times here: the main thread is 0.17 times
+    // the GPU time, the process 1.8 times it). A bench that counted only the calling thread would
+    // come out equal to it. The ratio of two CPU times does not move when a test beside this one
+    // stretches the frame, as a ratio to the GPU time does.
+    double main_ms = 0;
+    for (const ThreadUse& t : r.threads)
+        if (t.main) main_ms = t.run_ms;
+    EXPECT_GT(r.cpu_ms, 2.0 * main_ms);
     // No process keeps more cores busy than the machine has.
     EXPECT_GT(r.cpu_cores, 0.0);
     EXPECT_LE(r.cpu_cores, double(std::thread::hardware_concurrency()) + 0.05);
