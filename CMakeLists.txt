@@ -70,27 +70,21 @@ add_library(shadelab_core STATIC
   src/render/renderer.cpp
   src/render/auto_tessellation.cpp
   src/render/auto_detail.cpp
-  src/app/render_command.cpp
   src/compare/reference.cpp
   src/compare/scenes.cpp
   src/compare/sweep.cpp
   src/compare/results.cpp
-  src/app/compare_command.cpp
   src/scene/scene_write.cpp
-  src/app/view_camera.cpp
-  src/app/view_reload.cpp
-  src/app/view_heatmap.cpp
-  src/app/view_detail.cpp
   src/bench/bench.cpp
   src/bench/glmark2.cpp
   src/bench/threads.cpp
-  src/app/bench_command.cpp
-  src/app/tool_script.cpp)
+  src/util/size.cpp
+  src/util/tool_script.cpp)
 target_include_directories(shadelab_core PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # stb_image_write is compiled in image.cpp; its warnings are its own
 # Where `compare` and `bench` find tools/charts.py and tools/bench_chart.py (SHADELAB_CHARTS and
 # SHADELAB_BENCH_CHART override them at run time).
-set_source_files_properties(src/app/tool_script.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+set_source_files_properties(src/util/tool_script.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
   PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
@@ -100,21 +94,32 @@ shadelab_warnings(shadelab_core)
 # glslang is built without RTTI, so UBSan's vptr check (in the asan preset) cannot see its types.
 set_source_files_properties(src/gpu/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 
-# `shadelab view`: the window, swapchain and ImGui overlay around the shared frame.
+# The viewer (`shadelab view`): the window, swapchain and ImGui overlay around the shared frame, the
+# panel, the camera, hot reload, the heat map and the levels of detail.
 add_library(shadelab_view STATIC
   src/gpu/swapchain.cpp
   src/gpu/edges.cpp
   src/gpu/imgui_overlay.cpp
-  src/app/view_window.cpp
-  src/app/view_ui.cpp
-  src/app/view_renderers.cpp
-  src/app/view_command.cpp)
+  src/view/camera.cpp
+  src/view/reload.cpp
+  src/view/heatmap.cpp
+  src/view/detail.cpp
+  src/view/window.cpp
+  src/view/ui.cpp
+  src/view/renderers.cpp
+  src/view/viewer.cpp)
 target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
 # Hot reload watches the source tree's shaders/ by default (--shaders overrides).
 target_compile_definitions(shadelab_view PRIVATE SHADELAB_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 shadelab_warnings(shadelab_view)
 
-add_executable(shadelab src/app/main.cpp src/util/allocator.cpp)
+# The commands: main.cpp and one file for each.
+add_executable(shadelab
+  src/app/main.cpp
+  src/app/render_command.cpp
+  src/app/compare_command.cpp
+  src/app/bench_command.cpp
+  src/util/allocator.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)

@@ -10,13 +10,13 @@
 
 #include <gtest/gtest.h>
 
-#include "app/view_camera.h"
-#include "app/view_detail.h"
-#include "app/view_heatmap.h"
-#include "app/view_reload.h"
 #include "gpu/glsl_compiler.h"
 #include "scene/scene_json.h"
 #include "scene/scene_write.h"
+#include "view/camera.h"
+#include "view/detail.h"
+#include "view/heatmap.h"
+#include "view/reload.h"
 
 namespace shadelab {
 namespace {

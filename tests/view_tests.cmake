@@ -1,6 +1,6 @@
 # `shadelab view`: CPU tests of its parts, and scripted screenshots under a private Xvfb server.
 add_executable(shadelab_view_tests test_view.cpp)
-target_link_libraries(shadelab_view_tests PRIVATE shadelab_core GTest::gtest_main)
+target_link_libraries(shadelab_view_tests PRIVATE shadelab_view GTest::gtest_main)
 gtest_discover_tests(shadelab_view_tests PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS unit)
 
 add_executable(png_compare png_compare.cpp)

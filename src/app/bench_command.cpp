@@ -13,7 +13,6 @@
 
 #include <sys/utsname.h>
 
-#include "app/tool_script.h"
 #include "bench/bench.h"
 #include "bench/glmark2.h"
 #include "gpu/pipelines.h"
@@ -22,6 +21,7 @@
 #include "util/files.h"
 #include "util/scope.h"
 #include "util/split.h"
+#include "util/tool_script.h"
 
 namespace shadelab {
 

@@ -9,15 +9,15 @@
 #include <sstream>
 #include <tuple>
 
-#include "app/render_command.h"
-#include "app/tool_script.h"
 #include "compare/results.h"
-#include "mesh/lod.h"
 #include "gpu/glsl_compiler.h"
+#include "mesh/lod.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/scope.h"
+#include "util/size.h"
 #include "util/split.h"
+#include "util/tool_script.h"
 
 namespace shadelab {
 

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +15,7 @@
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/scope.h"
+#include "util/size.h"
 
 namespace shadelab {
 
@@ -33,15 +33,6 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->capture_default_str();
     cmd->add_flag("--stats", a.stats, "Print timing, invocation and NaN statistics as one JSON object");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name (default: first discrete GPU, else any)");
-}
-
-void parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
-    static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
-    std::smatch m;
-    if (!std::regex_match(text, m, form)) throw InputError("--size " + text + ": expected WxH, for example 512x512");
-    width = uint32_t(std::stoul(m[1]));
-    height = uint32_t(std::stoul(m[2]));
-    if (width == 0 || height == 0) throw InputError("--size " + text + ": width and height must be at least 1");
 }
 
 namespace {

@@ -21,7 +21,4 @@ void add_render_command(CLI::App& app, RenderArgs& args);
 // Throws InputError or EnvironmentError; returns the exit code otherwise.
 int run_render(const RenderArgs& args);
 
-// "WxH" -> width and height; throws InputError("--size ...") if malformed or zero.
-void parse_size(const std::string& text, uint32_t& width, uint32_t& height);
-
 } // namespace shadelab

@@ -1,4 +1,4 @@
-#include "app/view_detail.h"
+#include "view/detail.h"
 
 #include "mesh/bounds.h"
 #include "mesh/obj.h"

@@ -1,4 +1,4 @@
-// `shadelab view`: the scene in a GLFW window, with a Dear ImGui panel to change it live.
+// The viewer: the scene in a GLFW window, with a Dear ImGui panel to change it live (`shadelab view`).
 #pragma once
 #include <string>
 

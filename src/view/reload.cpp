@@ -1,4 +1,4 @@
-#include "app/view_reload.h"
+#include "view/reload.h"
 
 #include <fstream>
 #include <sstream>

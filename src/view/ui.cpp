@@ -1,4 +1,4 @@
-#include "app/view_ui.h"
+#include "view/ui.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <imgui.h>
 
-#include "app/view_camera.h"
-#include "app/view_heatmap.h"
+#include "view/camera.h"
+#include "view/heatmap.h"
 
 namespace shadelab {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/view_command.h"
+#include "view/viewer.h"
 
 #include <atomic>
 #include <chrono>
@@ -13,17 +13,17 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 
-#include "app/render_command.h"
-#include "app/view_camera.h"
-#include "app/view_reload.h"
-#include "app/view_detail.h"
-#include "app/view_renderers.h"
-#include "app/view_ui.h"
-#include "app/view_window.h"
 #include "gpu/edges.h"
 #include "scene/scene_json.h"
 #include "scene/scene_write.h"
 #include "util/error.h"
+#include "util/size.h"
+#include "view/camera.h"
+#include "view/detail.h"
+#include "view/reload.h"
+#include "view/renderers.h"
+#include "view/ui.h"
+#include "view/window.h"
 
 #ifndef SHADELAB_SHADER_SOURCE_DIR
 #define SHADELAB_SHADER_SOURCE_DIR ""

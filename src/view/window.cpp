@@ -1,4 +1,4 @@
-#include "app/view_window.h"
+#include "view/window.h"
 
 #include <chrono>
 #include <cstdlib>

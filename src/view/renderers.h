@@ -3,9 +3,9 @@
 #pragma once
 #include <map>
 
-#include "app/view_reload.h"
-#include "app/view_ui.h"
 #include "render/renderer.h"
+#include "view/reload.h"
+#include "view/ui.h"
 
 namespace shadelab {
 

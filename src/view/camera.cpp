@@ -1,4 +1,4 @@
-#include "app/view_camera.h"
+#include "view/camera.h"
 
 #include <algorithm>
 #include <cmath>

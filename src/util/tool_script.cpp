@@ -1,4 +1,4 @@
-#include "app/tool_script.h"
+#include "util/tool_script.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "app/view_ui.h"
+#include "view/ui.h"
 
 namespace shadelab {
 

@@ -1,4 +1,4 @@
-#include "app/view_heatmap.h"
+#include "view/heatmap.h"
 
 #include <algorithm>
 #include <array>

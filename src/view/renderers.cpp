@@ -1,12 +1,12 @@
-#include "app/view_renderers.h"
+#include "view/renderers.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "app/view_detail.h"
-#include "app/view_heatmap.h"
 #include "gpu/edges.h"
 #include "render/auto_tessellation.h"
+#include "view/detail.h"
+#include "view/heatmap.h"
 
 namespace shadelab {
 namespace {
