@@ -119,6 +119,7 @@ add_executable(shadelab
   src/app/render_command.cpp
   src/app/compare_command.cpp
   src/app/bench_command.cpp
+  src/app/view_command.cpp
   src/util/allocator.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)

@@ -6,9 +6,9 @@
 #include "app/bench_command.h"
 #include "app/compare_command.h"
 #include "app/render_command.h"
+#include "app/view_command.h"
 #include "util/allocator.h"
 #include "util/error.h"
-#include "view/viewer.h"
 
 int main(int argc, char** argv) {
     shadelab::tune_allocator();

@@ -2,8 +2,6 @@
 #pragma once
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 namespace shadelab {
 
 struct ViewArgs {
@@ -23,7 +21,6 @@ struct ViewArgs {
     bool heat = false;                     // start with the heat map on
 };
 
-void add_view_command(CLI::App& app, ViewArgs& args);
 // Throws InputError or EnvironmentError (no display, no device); returns the exit code otherwise.
 int run_view(const ViewArgs& args);
 
