@@ -84,3 +84,11 @@ set_tests_properties(cli.doc_links PROPERTIES LABELS cli)
 # page's Options table, and every option the table or the synopsis names is in --help.
 add_test(NAME cli.doc_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_options.py $<TARGET_FILE:shadelab> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.doc_options PROPERTIES LABELS cli)
+# Every #include in src/ and shaders/ runs down the layers (util and shaders; scene, mesh and image; gpu;
+# render; shading, compare, bench and view; app) or stays in its own; and the check refuses a gpu header
+# that includes one of render.
+add_test(NAME cli.include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.include_layers_refuses COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/data/layers)
+set_tests_properties(cli.include_layers cli.include_layers_refuses PROPERTIES LABELS cli)
+set_tests_properties(cli.include_layers_refuses PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/gpu/up.h:3: #include \"render/down.h\" runs up the layers, from gpu to render")

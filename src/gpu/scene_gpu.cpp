@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "mesh/normals.h"
+#include "scene/transforms.h"
 #include "util/error.h"
 
 namespace shadelab {

@@ -10,7 +10,7 @@
 #include "gpu/pipelines.h"
 #include "gpu/resources.h"
 #include "mesh/back_faces.h"
-#include "render/prepare.h"
+#include "mesh/prepared.h"
 
 namespace shadelab {
 

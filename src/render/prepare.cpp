@@ -2,8 +2,6 @@
 
 #include <cctype>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "mesh/bounds.h"
 #include "mesh/lod.h"
 #include "mesh/normals.h"
@@ -78,28 +76,6 @@ std::vector<std::shared_ptr<const LodChain>> chains_of(const PreparedScene& scen
     return out;
 }
 
-glm::dmat4 model_matrix(const Object& o) {
-    glm::dmat4 m = glm::translate(glm::dmat4(1.0), o.translate);
-    m = glm::rotate(m, glm::radians(o.rotate.z), glm::dvec3(0, 0, 1));
-    m = glm::rotate(m, glm::radians(o.rotate.y), glm::dvec3(0, 1, 0));
-    m = glm::rotate(m, glm::radians(o.rotate.x), glm::dvec3(1, 0, 0));
-    return glm::scale(m, o.scale);
-}
-
-glm::dmat3 normal_matrix(const glm::dmat4& model) {
-    return glm::transpose(glm::inverse(glm::dmat3(model)));
-}
-
-glm::dmat4 view_matrix(const Camera& c) {
-    return glm::lookAt(c.eye, c.target, c.up);
-}
-
-glm::dmat4 projection_matrix(const Camera& c, double aspect) {
-    glm::dmat4 p = glm::perspective(glm::radians(c.fov_y), aspect, c.near, c.far);
-    p[1][1] = -p[1][1];  // Vulkan's framebuffer Y points down
-    return p;
-}
-
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     PreparedScene out;
     out.scene = scene;
@@ -118,8 +94,7 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
             throw InputError(options.source + ": objects[" + std::to_string(out.objects.size()) + "].mesh.file: " + e.what());
         }
         // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, checked
-        // as it grows: a 4 MB file of 300,000 default spheres asked for 600M vertices and was killed at
-        // 13 GB, still growing.
+        // as it grows, so that a small file of many objects is refused before its meshes fill the memory.
         vertices += double(p.mesh.positions.size());
         if (vertices > options.max_vertices)
             throw InputError((options.source.empty() ? "" : options.source + ": ") + "objects[" + std::to_string(out.objects.size()) +

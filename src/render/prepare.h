@@ -1,46 +1,20 @@
-// Turns a scene description into what both renderers (the GPU and the CPU oracle) draw: meshes with
-// normals, and the model, normal, view and projection matrices, all computed once in double precision.
+// Turns a scene description into what both renderers (the GPU and the CPU oracle) draw: a PreparedScene
+// (mesh/prepared.h), each object's mesh with normals and its matrices (scene/transforms.h), all computed
+// once in double precision.
 #pragma once
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
-
 #include "mesh/lod.h"
 #include "mesh/mesh.h"
+#include "mesh/prepared.h"
 #include "mesh/primitives.h"
 #include "scene/scene.h"
+#include "scene/transforms.h"
 
 namespace shadelab {
-
-// Which level of detail (mesh/lod.h) a mesh from a file is drawn at.
-struct DetailChoice {
-    double share = 1;               // of the authored triangles; 1 is the mesh as authored
-    size_t triangles = 0;           // drawn
-    size_t authored_triangles = 0;
-    double error = 0;               // geometric error, object units (0 as authored)
-    double error_px = 0;            // projected for PrepareOptions::view_height (render/auto_detail.h); 0 without one
-    bool sloppy = false;            // meshopt_simplifySloppy made it
-};
-
-struct PreparedObject {
-    Mesh mesh;                // object space, normals filled in
-    glm::dmat4 model{1.0};
-    glm::dmat3 normal_matrix{1.0};  // inverse transpose of the model's upper 3x3
-    bool mirrored = false;    // det < 0: counter-clockwise triangles appear clockwise on screen
-    Material material;
-    DetailChoice detail;      // meshes from files only
-    // The chain the level was chosen from, where one was given (PrepareOptions::chains); null otherwise.
-    // Shared by every preparation of the scene that is given it.
-    std::shared_ptr<const LodChain> lod;
-};
-
-struct PreparedScene {
-    Scene scene;
-    std::vector<PreparedObject> objects;
-};
 
 struct PrepareOptions {
     bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
@@ -61,15 +35,6 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = 
 
 // Each object's PreparedObject::lod, for PrepareOptions::chains.
 std::vector<std::shared_ptr<const LodChain>> chains_of(const PreparedScene& scene);
-
-// M = T * Rz * Ry * Rx * S, rotations in degrees.
-glm::dmat4 model_matrix(const Object& object);
-// The inverse transpose of the upper 3x3: it keeps normals perpendicular to transformed tangents.
-glm::dmat3 normal_matrix(const glm::dmat4& model);
-// glm::lookAt.
-glm::dmat4 view_matrix(const Camera& camera);
-// glm::perspective with depth 0..1 and Y flipped, so that image row 0 is the top and world +Y is up.
-glm::dmat4 projection_matrix(const Camera& camera, double aspect);
 
 } // namespace shadelab
 

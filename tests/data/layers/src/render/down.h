@@ -1,0 +1,2 @@
+// Included from the layer below, which runs up the layers.
+#pragma once
