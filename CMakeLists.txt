@@ -122,9 +122,32 @@ add_executable(shadelab
   src/app/bench_command.cpp
   src/app/view_command.cpp
   src/util/allocator.cpp)
+set_source_files_properties(src/app/main.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
+
+# The man page, shadelab(1), made by Debian's help2man from the program's own --help and each command's
+# (laid out by tools/man_help.py), and the bash completion, made from the same (tools/bash_completion.py):
+# both at build time, from the binary, so that neither can disagree with it.
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT shadelab.1
+    COMMAND ${CMAKE_COMMAND} -E env SHADELAB=$<TARGET_FILE:shadelab>
+            ${HELP2MAN} --no-info --include=${CMAKE_CURRENT_SOURCE_DIR}/tools/shadelab.h2m --output=shadelab.1
+            ${CMAKE_CURRENT_SOURCE_DIR}/tools/man_help.py
+    DEPENDS shadelab tools/man_help.py tools/shadelab.h2m VERBATIM)
+  add_custom_target(shadelab_man ALL DEPENDS shadelab.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shadelab.1 DESTINATION share/man/man1)
+else()
+  message(STATUS "help2man not found: no man page (tools/install-deps.sh installs Debian's help2man)")
+  add_custom_target(shadelab_man)  # nothing to make, so that the build presets that name it still work
+endif()
+add_custom_command(OUTPUT shadelab.bash
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bash_completion.py $<TARGET_FILE:shadelab> shadelab.bash
+  DEPENDS shadelab tools/bash_completion.py VERBATIM)
+add_custom_target(shadelab_completion ALL DEPENDS shadelab.bash)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shadelab.bash DESTINATION share/bash-completion/completions RENAME shadelab)
 install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
 install(FILES tools/bench_chart.py DESTINATION share/shadelab)  # `shadelab bench` draws its charts with it
 

@@ -28,6 +28,7 @@ cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7: no such Vulkan device index (indices run from 0 to" render --device 7)
 # Once std::stoul's out_of_range, reported as an internal error.
 cli_test(device_index_overflow 1 "no such Vulkan device index" render --device 99999999999999999999)
+cli_test(version 0 "shadelab ${PROJECT_VERSION}" --version)
 cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, bench)" rneder)
 # Both once said only "A subcommand is required".
 cli_test(option_before_command 2 "--frob: unknown option; options follow a command" --frob)
@@ -92,3 +93,16 @@ add_test(NAME cli.include_layers_refuses COMMAND /usr/bin/python3 ${CMAKE_CURREN
 set_tests_properties(cli.include_layers cli.include_layers_refuses PROPERTIES LABELS cli)
 set_tests_properties(cli.include_layers_refuses PROPERTIES
                      PASS_REGULAR_EXPRESSION "src/gpu/up.h:3: #include \"render/down.h\" runs up the layers, from gpu to render")
+# The bash completion that the build made from --help offers each command, each command's options and
+# their values.
+add_test(NAME cli.bash_completion COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bash_completion.py
+         $<TARGET_FILE:shadelab> ${CMAKE_BINARY_DIR}/shadelab.bash ${OUT}/bash-completion)
+# `cmake --install` into a temporary prefix: the binary, the chart scripts, the completion and the man page.
+if(HELP2MAN)
+  set(man_page ON)
+else()
+  set(man_page OFF)
+endif()
+add_test(NAME cli.install COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py
+         ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_VERSION} ${man_page})
+set_tests_properties(cli.bash_completion cli.install PROPERTIES LABELS cli)

@@ -11,6 +11,7 @@ packages="
   libgtest-dev clang libclang-rt-14-dev
   python3-matplotlib
   libmeshoptimizer-dev glmark2-x11 glmark2-data hyperfine
+  help2man
 "
 missing=""
 for p in $packages; do

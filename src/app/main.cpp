@@ -10,10 +10,16 @@
 #include "util/allocator.h"
 #include "util/error.h"
 
+#ifndef SHADELAB_VERSION  // project(VERSION) in CMakeLists.txt
+#define SHADELAB_VERSION "unknown"
+#endif
+
 int main(int argc, char** argv) {
     shadelab::tune_allocator();
-    CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
+    // Named, so that the usage lines (and the man page made from them) say "shadelab", not the path it ran from.
+    CLI::App app{"shadelab: Phong illumination and flat, Gouraud, Phong and Blinn-Phong shading, on Vulkan", "shadelab"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "shadelab " SHADELAB_VERSION);
     shadelab::RenderArgs render;
     shadelab::add_render_command(app, render);
     shadelab::CompareArgs compare;
@@ -27,6 +33,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // CLI11 says only "A subcommand is required" for a misspelt command, an option before any, or none.
