@@ -43,6 +43,10 @@ set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TE
 add_test(NAME cli.compare_trimmed_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweep.sh $<TARGET_FILE:shadelab> ${OUT}/compare
          ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/variants/normalized_phong.frag)
 set_tests_properties(cli.compare_trimmed_sweep PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+# Progress: a line per scene into a pipe, the bar on a terminal, nothing with --quiet.
+add_test(NAME cli.compare_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_progress.sh $<TARGET_FILE:shadelab> ${OUT}/compare-progress
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
+set_tests_properties(cli.compare_progress PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)

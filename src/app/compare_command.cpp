@@ -1,6 +1,7 @@
 #include "app/compare_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include <map>
 #include <sstream>
 #include <tuple>
+
+#include <unistd.h>
 
 #include "compare/results.h"
 #include "gpu/glsl_compiler.h"
@@ -35,7 +38,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--variant", a.variants, "A user GLSL fragment shader to add to the sweep (repeatable)");
     cmd->add_option("--shard", a.shard, "i/n: run every n-th configuration, starting at i (0-based)");
     cmd->add_option("--merge", a.merge, "Join the results of these shard folders into --out")->expected(1, -1);
-    cmd->add_flag("--quiet", a.quiet, "No progress bar");
+    cmd->add_flag("--quiet", a.quiet, "No progress (a bar on a terminal, a line per scene elsewhere)");
     cmd->add_flag("--no-charts", a.no_charts, "Skip the charts and the HTML report");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
 }
@@ -134,13 +137,35 @@ void parse_shard(const std::string& text, int& index, int& count) {
         throw InputError("--shard " + text + ": expected i/n with 0 <= i < n");
 }
 
-void progress(bool quiet, size_t done, size_t total, const std::string& label) {
-    if (quiet) return;
-    const int width = 30;
-    const int filled = total ? int(width * done / total) : width;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(size_t(filled), '#').c_str(),
-                 std::string(size_t(width - filled), '.').c_str(), done, total, label.c_str());
-    if (done == total) std::fprintf(stderr, "\n");
+// Progress on stderr, unless --quiet. On a terminal, one bar redrawn in place with '\r'. Anywhere else (a
+// pipe, a file, a CI log), where each redraw would only lengthen one line, a line for each group of
+// configurations (a scene, the light arc) as its last one finishes.
+struct Progress {
+    bool quiet = false;
+    size_t total = 0;
+    bool terminal = isatty(STDERR_FILENO) == 1;
+    std::string group;                 // the group under way
+    std::chrono::steady_clock::time_point began;  // when it began
+};
+
+// Called before each configuration, `done` of the total finished, with the group it belongs to and
+// its label; and once at the end, with an empty group and "done".
+void progress(Progress& p, size_t done, const std::string& group, const std::string& label) {
+    if (p.quiet) return;
+    if (p.terminal) {
+        const int width = 30;
+        const int filled = p.total ? int(width * done / p.total) : width;
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(size_t(filled), '#').c_str(),
+                     std::string(size_t(width - filled), '.').c_str(), done, p.total, label.c_str());
+        if (done == p.total) std::fprintf(stderr, "\n");
+    } else if (group != p.group) {
+        const auto now = std::chrono::steady_clock::now();
+        if (!p.group.empty())
+            std::fprintf(stderr, "shadelab: [%zu/%zu] %s done in %.1f s\n", done, p.total, p.group.c_str(),
+                         std::chrono::duration<double>(now - p.began).count());
+        p.group = group;
+        p.began = now;
+    }
     std::fflush(stderr);
 }
 
@@ -387,11 +412,12 @@ int run_compare(const CompareArgs& a) {
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
         const size_t total = mine.size() + (stability ? 1 : 0);
         size_t done = 0;
+        Progress shown{a.quiet, total};
         for (const Config& c : mine) {
             const SweepScene& scene = scenes[c.scene];
             const Variant& variant = variants[c.variant];
             const std::string label = scene.name + " " + variant.name + " " + level_stem(scene, c.level);
-            progress(a.quiet, done, total, label);
+            progress(shown, done, scene.name, label);
             const std::string model = variant.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
             auto it = cache.find({c.scene, model});
             if (it == cache.end()) {
@@ -418,7 +444,8 @@ int run_compare(const CompareArgs& a) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
             const Level level = arc_level(scene, scene_levels.front());
-            progress(a.quiet, done, total, "light arc " + scene.name + " " + level_stem(scene, level));
+            const std::string arc = "light arc " + scene.name + " " + level_stem(scene, level);
+            progress(shown, done, arc, arc);
             for (const StabilitySeries& s : light_sweep(ctx, scene, variants, level, a.sweep_light, 120.0, settings)) {
                 nlohmann::json j = stability_json(s);
                 j["scene"] = scene.name;
@@ -428,7 +455,7 @@ int run_compare(const CompareArgs& a) {
             }
             ++done;
         }
-        progress(a.quiet, done, total, "done");
+        progress(shown, done, "", "done");
     }
 
     // What the sweep was, for --merge to hold its shards to: each scene's source and each variant's name.
