@@ -26,15 +26,15 @@ cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
 cli_test(too_large_target 2 "--size 16384x16384: its colour target needs 4096 MiB" render --size 16384x16384)
 cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7: no such Vulkan device index (indices run from 0 to" render --device 7)
-# Once std::stoul's out_of_range, reported as an internal error.
+# An index past any integer type is no such device too, not an internal error.
 cli_test(device_index_overflow 1 "no such Vulkan device index" render --device 99999999999999999999)
 cli_test(version 0 "shadelab ${PROJECT_VERSION}" --version)
 cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, bench)" rneder)
-# Both once said only "A subcommand is required".
+# Each says what is wrong, where CLI11 alone would say only "A subcommand is required".
 cli_test(option_before_command 2 "--frob: unknown option; options follow a command" --frob)
 cli_test(no_command 2 "a command is required: render, compare, view or bench")
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
-# A write that fails after the open (a full disk): stb's writer ignored it, and this exited 0.
+# A write that fails after the open (a full disk) is the environment's: exit 1, naming the file and why.
 cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on device" render --size 16x16 --output /dev/full)
 
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
@@ -50,7 +50,7 @@ set_tests_properties(cli.compare_progress PROPERTIES ENVIRONMENT "${SHADELAB_TES
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
-# A list of only commas once reached max_element of an empty vector, and crashed.
+# A list of only commas names no level: refused by name before anything is swept.
 cli_test(compare_no_levels 2 "--tessellations ,: no level given" compare --tessellations , --out ${OUT}/compare-bad)
 cli_test(compare_level_twice 2 "--tessellations 8: named twice" compare --tessellations 8,16,8 --out ${OUT}/compare-bad)
 cli_test(compare_variant_twice 2 "--shading/--variant phong: named twice" compare --shading flat,phong,phong --out ${OUT}/compare-bad)
