@@ -111,10 +111,12 @@ std::vector<double> parse_details(const std::string& text) {
         double v = 0;
         char* end = nullptr;
         const size_t slash = item.find('/');
+        std::string num, den;  // declared here: `end` points into them until the check below
         if (slash == std::string::npos) {
             v = std::strtod(item.c_str(), &end);
         } else {
-            const std::string num = item.substr(0, slash), den = item.substr(slash + 1);
+            num = item.substr(0, slash);
+            den = item.substr(slash + 1);
             const long n = std::strtol(num.c_str(), &end, 10);
             if (*end == 0 && !num.empty()) {
                 const long d = std::strtol(den.c_str(), &end, 10);
