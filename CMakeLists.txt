@@ -53,6 +53,9 @@ target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_jso
 shadelab_warnings(shadelab_input)
 
 add_library(shadelab_core STATIC
+  src/util/atomic_file.cpp
+  src/util/output_folder.cpp
+  src/util/interrupt.cpp
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/image/image.cpp
@@ -117,6 +120,7 @@ shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
 install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
 install(FILES tools/bench_chart.py DESTINATION share/shadelab)  # `shadelab bench` draws its charts with it
+install(FILES tools/atomic_write.py DESTINATION share/shadelab)  # both scripts write their files through it
 
 if(SHADELAB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -31,7 +31,8 @@ add_executable(shadelab_unit_tests
   test_flat_mesh.cpp
   test_back_faces.cpp
   test_optimize.cpp
-  test_bench.cpp)
+  test_bench.cpp
+  test_files.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
 # arrive: the test binaries set their own environment instead (gpu_test_env.cpp), and find their data

@@ -36,6 +36,14 @@ cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /no
 # A write that fails after the open (a full disk): stb's writer ignored it, and this exited 0.
 cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on device" render --size 16x16 --output /dev/full)
 
+# Files replaced whole or not at all: a failed write (a file-size limit, a full tmpfs) keeps the old
+# file for render, the viewer's save, compare and bench; a render killed with -9 leaves the old PNG or
+# the complete new one.
+add_test(NAME cli.write_failure_keeps_old COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_failure.sh $<TARGET_FILE:shadelab>
+         ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
+set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120)
+add_test(NAME cli.kill_during_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_write.sh $<TARGET_FILE:shadelab> ${OUT} 20 29)
+set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200)
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
 set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 # shadelab compare: a trimmed sweep with shards and a merge, a user variant, and its errors.
@@ -56,7 +64,7 @@ cli_test(compare_scene_twice 2 "highlight.json: named highlight as an earlier sc
 cli_test(compare_split_too_fine 2 "icosahedron.obj at tessellation 16384: 20 triangles, each split into 2048x2048, would make 42004500 vertices, at most 33554432 (its reference, at 4 times the finest level): sweep coarser --tessellations"
          compare ${CMAKE_CURRENT_SOURCE_DIR}/data/icosahedron.obj --tessellations 4096 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
-cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+cli_test(compare_unmakeable_out 2 "/proc/no-such: cannot create folder" compare --out /proc/no-such)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
@@ -71,6 +79,9 @@ cli_test(bench_unknown_group 2 "--groups teapot: unknown group" bench --groups t
 cli_test(bench_no_group 2 "--groups: no group given" bench --groups , --out ${OUT}/bench-bad)
 cli_test(bench_group_twice 2 "--groups floor: named twice" bench --groups floor,pixels,floor --out ${OUT}/bench-bad)
 cli_test(bench_shading_twice 2 "--shading flat: named twice" bench --groups floor --shading flat,phong,flat --out ${OUT}/bench-bad)
+# tools/atomic_write.py, which the chart scripts write through: whole or not at all, like util/atomic_file.h.
+add_test(NAME cli.atomic_write_py COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_atomic_write.py ${OUT})
+set_tests_properties(cli.atomic_write_py PROPERTIES LABELS cli)
 # tools/cold_start.py: one run of each, the three medians printed; never a speed.
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli

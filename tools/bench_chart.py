@@ -4,11 +4,14 @@ the least-squares slope of log(ms) on log(x) (whole sweep and upper half), below
 cost per frame weighs; the straight line ms = a + b*x fitted by least squares, with its R^2; and the
 steepest log-log slope between two neighbouring points, above 1 where a step or a super-linear
 region would be; and ms = a + b*x^k with a >= 0, whose exponent k is the log-log slope of the part above
-the fixed cost a, 1 where that part is linear. Usage: bench_chart.py bench.json OUT_DIR"""
+the fixed cost a, 1 where that part is linear. Usage: bench_chart.py bench.json OUT_DIR
+Each file is replaced whole or not at all (atomic_write.py); exit status 4 when one cannot be written."""
 import json
 import math
 import os
 import sys
+
+from atomic_write import WriteError, write_atomic, write_text
 
 try:
     import matplotlib
@@ -152,10 +155,13 @@ def main():
     fig.suptitle(f"shadelab bench on {machine.get('device', '?')}, {machine.get('hardware_concurrency', '?')} cores, "
                  f"LP_NUM_THREADS={machine.get('LP_NUM_THREADS') or 'unset'}, {data.get('frames')} frames per point", fontsize=10)
     fig.tight_layout()
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out_dir, f"bench.{ext}"), dpi=110)
-    with open(os.path.join(out_dir, "slopes.json"), "w") as f:
-        json.dump(slopes, f, indent=2)
+    try:
+        for ext in ("png", "svg"):
+            write_atomic(os.path.join(out_dir, f"bench.{ext}"), lambda f: fig.savefig(f, format=ext, dpi=110))
+        write_text(os.path.join(out_dir, "slopes.json"), json.dumps(slopes, indent=2))
+    except WriteError as e:
+        print(f"bench_chart.py: {e}", file=sys.stderr)
+        return 4
     for group, per in slopes.items():
         for shading, s in per.items():
             st = s["steepest_step"]

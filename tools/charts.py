@@ -3,7 +3,9 @@
 
 Run with Debian's Python (/usr/bin/python3, python3-matplotlib):  charts.py DIR
 Writes DIR/error_vs_time.{png,svg}, DIR/error_vs_triangles.{png,svg}, DIR/stability.{png,svg} and
-DIR/report.html (self-contained: charts and images are embedded as base64).
+DIR/report.html (self-contained: charts and images are embedded as base64), each replaced whole or not
+at all (atomic_write.py). Exit status: 0; 3 without matplotlib (the report is written without charts);
+4 when a file cannot be written (the line names it).
 """
 import base64
 import html
@@ -12,6 +14,8 @@ import math
 import os
 import sys
 import textwrap
+
+from atomic_write import WriteError, write_atomic, write_text
 
 try:
     import matplotlib
@@ -84,7 +88,7 @@ def title(fig, text):
 def save(fig, out, name):
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+        write_atomic(os.path.join(out, f"{name}.{ext}"), lambda f: fig.savefig(f, format=ext, dpi=110))
     plt.close(fig)
 
 
@@ -227,8 +231,7 @@ def report(doc, out, charts):
     for r in rows:
         parts.append("<tr>" + "".join(f"<td>{fmt(r[c])}</td>" for c in COLUMNS) + "</tr>")
     parts.append("</table>")
-    with open(os.path.join(out, "report.html"), "w") as f:
-        f.write("\n".join(parts))
+    write_text(os.path.join(out, "report.html"), "\n".join(parts))
 
 
 def main():
@@ -239,13 +242,17 @@ def main():
     with open(os.path.join(out, "results.json")) as f:
         doc = json.load(f)
     charts = plt is not None and bool(doc["rows"])
-    if plt is None:
-        print("charts.py: matplotlib is missing (apt-get install python3-matplotlib); report without charts", file=sys.stderr)
-    elif doc["rows"]:
-        chart_error_vs_time(doc, out)
-        chart_error_vs_triangles(doc, out)
-        chart_stability(doc, out)
-    report(doc, out, charts)
+    try:
+        if plt is None:
+            print("charts.py: matplotlib is missing (apt-get install python3-matplotlib); report without charts", file=sys.stderr)
+        elif doc["rows"]:
+            chart_error_vs_time(doc, out)
+            chart_error_vs_triangles(doc, out)
+            chart_stability(doc, out)
+        report(doc, out, charts)
+    except WriteError as e:
+        print(f"charts.py: {e}", file=sys.stderr)
+        return 4
     return 0 if plt is not None else 3
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Cold start of `shadelab render`, two ways: the whole process (spawn to exit, as a shell sees it)
-and spawn to the PNG written (the moment the kernel reports the file closed after writing, through
-inotify). The second is shorter by what runs after the PNG: Vulkan's teardown and the process's exit.
+and spawn to the PNG written (the moment the kernel reports the whole file in place under its name,
+through inotify: renamed there from the temporary file it was written and synced in). The second is shorter by what runs after the PNG: Vulkan's teardown and the process's exit.
 Each round runs shadelab, then `vulkaninfo --summary` (Vulkan's own start, the floor of any Vulkan
 program here), so that both see the same moment of a noisy machine.
 
@@ -19,6 +19,7 @@ import tempfile
 import time
 
 IN_CLOSE_WRITE = 0x00000008
+IN_MOVED_TO = 0x00000080  # shadelab writes a temporary file and renames it over the PNG
 libc = ctypes.CDLL(None, use_errno=True)
 
 
@@ -27,9 +28,9 @@ def now_ms():
 
 
 def run_render(command, folder, png):
-    """(process ms, PNG-closed ms) of one run; the PNG's time is None if no close was seen."""
+    """(process ms, PNG-written ms) of one run; the PNG's time is None if it was not seen written."""
     fd = libc.inotify_init1(os.O_NONBLOCK | os.O_CLOEXEC)
-    if fd < 0 or libc.inotify_add_watch(fd, folder.encode(), IN_CLOSE_WRITE) < 0:
+    if fd < 0 or libc.inotify_add_watch(fd, folder.encode(), IN_CLOSE_WRITE | IN_MOVED_TO) < 0:
         sys.exit("cold_start.py: inotify: " + os.strerror(ctypes.get_errno()))
     try:
         start = now_ms()
@@ -47,7 +48,7 @@ def run_render(command, folder, png):
                     while offset < len(data):  # struct inotify_event: wd, mask, cookie, len, then the name
                         _, mask, _, length = struct.unpack_from("iIII", data, offset)
                         name = data[offset + 16:offset + 16 + length].rstrip(b"\0").decode()
-                        if mask & IN_CLOSE_WRITE and name == os.path.basename(png) and written is None:
+                        if mask & (IN_CLOSE_WRITE | IN_MOVED_TO) and name == os.path.basename(png) and written is None:
                             written = t - start
                         offset += 16 + length
                 elif exited in ready:

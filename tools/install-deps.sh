@@ -7,7 +7,7 @@ packages="
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libglm-dev libglfw3-dev libimgui-dev libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev zlib1g-dev
-  xvfb libx11-dev
+  xvfb libx11-dev strace
   libgtest-dev clang libclang-rt-14-dev
   python3-matplotlib
   libmeshoptimizer-dev glmark2-x11 glmark2-data hyperfine

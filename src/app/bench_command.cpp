@@ -20,6 +20,7 @@
 #include "render/renderer.h"  // median
 #include "util/error.h"
 #include "util/files.h"
+#include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/split.h"
 
@@ -91,8 +92,15 @@ void draw_charts(const std::filesystem::path& out) {
     const std::filesystem::path script = find_tool_script("bench_chart.py", "SHADELAB_BENCH_CHART");
     if (script.empty()) return;
     const int status = run_tool_script(script, {out / "bench.json", out});
+    // Exit 4: a file it could not write, which it has named: the run fails, as for any file it writes.
+    if (status == 4) throw EnvironmentError(out.string() + ": " + script.string() + " could not write its charts");
     if (status != 0) std::fprintf(stderr, "shadelab: charts: %s exited with status %d\n", script.c_str(), status);
 }
+
+// What a bench run writes into its folder, and nothing else: a re-run replaces the folder whole.
+const std::vector<std::string> kBenchFiles = {"table.txt", "bench.json", "bench.png", "bench.svg", "slopes.json"};
+
+int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<BenchScene>& scenes, const std::filesystem::path& out);
 
 } // namespace
 
@@ -116,9 +124,14 @@ int run_bench_command(const BenchArgs& a) {
     }
     if (plan.shadings.empty()) throw InputError("--shading: no variant given");
     const std::vector<BenchScene> scenes = bench_scenes(plan);
-    const std::filesystem::path out(a.out);
-    make_folder(out);
+    // The run is written beside --out and swapped in once it is whole (util/output_folder.h).
+    return run_in_output_folder(a.out, kBenchFiles, [&](const std::filesystem::path& out) { return run_bench_into(a, plan, scenes, out); });
+}
 
+namespace {
+
+// The measurements, written into `out` (the staging folder).
+int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<BenchScene>& scenes, const std::filesystem::path& out) {
     // SHADELAB_VALIDATION=1 (as in the tests) adds the validation layer; it slows every frame, so the
     // figures of such a run are not the ones to quote.
     const char* v = std::getenv("SHADELAB_VALIDATION");
@@ -244,5 +257,7 @@ int run_bench_command(const BenchArgs& a) {
     }
     return 0;
 }
+
+} // namespace
 
 } // namespace shadelab

@@ -15,6 +15,7 @@
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/split.h"
 
@@ -120,7 +121,9 @@ void draw_charts(const std::filesystem::path& out) {
     const std::filesystem::path script = find_tool_script("charts.py", "SHADELAB_CHARTS");
     if (script.empty()) return;
     // Exit 3: no matplotlib, which the script has said in its one line; the report is written without charts.
+    // Exit 4: a file it could not write, which it has named: the run fails, as for any file it writes.
     const int status = run_tool_script(script, {out});
+    if (status == 4) throw EnvironmentError(out.string() + ": " + script.string() + " could not write its charts and report");
     if (status != 0 && status != 3) std::fprintf(stderr, "shadelab: charts failed: %s exited with status %d\n", script.c_str(), status);
 }
 
@@ -156,7 +159,12 @@ bool shard_of(const nlohmann::json& doc, int& index, int& count) {
     return true;
 }
 
-int run_merge(const CompareArgs& a) {
+// What a compare run writes into its folder, and nothing else: a re-run replaces the folder whole.
+const std::vector<std::string> kCompareFiles = {"results.csv", "results.json", "report.html", "error_vs_time.png",
+                                                "error_vs_time.svg", "error_vs_triangles.png", "error_vs_triangles.svg",
+                                                "stability.png", "stability.svg", "images", "scenes"};
+
+int run_merge(const CompareArgs& a, const std::filesystem::path& out) {
     // A merge joins finished shards; what would choose a sweep has no say in it, so it is refused
     // rather than ignored.
     const CompareArgs defaults;
@@ -165,7 +173,6 @@ int run_merge(const CompareArgs& a) {
         a.sweep_light != defaults.sweep_light || !a.device.empty())
         throw InputError("--merge joins the shards' results as they are: scenes, --shard, --shading, --variant, --tessellations, "
                          "--size, --frames, --sweep-light and --device belong to the runs that made them");
-    const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<Row> rows;
     nlohmann::json doc, all_rows = nlohmann::json::array();
@@ -220,7 +227,7 @@ int run_merge(const CompareArgs& a) {
             all_rows.push_back(j);
             all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
         }
-        if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
+        if (std::filesystem::exists(std::filesystem::path(dir) / "images"))
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
                                   std::filesystem::copy_options::update_existing | std::filesystem::copy_options::recursive);
     }
@@ -252,13 +259,8 @@ int run_merge(const CompareArgs& a) {
     return 0;
 }
 
-} // namespace
-
-int run_compare(const CompareArgs& a) {
-    // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
-    if (!(a.target_error > 0) || !std::isfinite(a.target_error))
-        throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
-    if (!a.merge.empty()) return run_merge(a);
+// The sweep, written into `out` (the staging folder).
+int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
     settings.frames = a.frames;
@@ -267,7 +269,6 @@ int run_compare(const CompareArgs& a) {
     settings.finest_level = *std::max_element(levels.begin(), levels.end());
     int shard = 0, shards = 1;
     parse_shard(a.shard, shard, shards);
-    const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<SweepScene> scenes;
     if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes");
@@ -393,6 +394,18 @@ int run_compare(const CompareArgs& a) {
         return 3;
     }
     return 0;
+}
+
+} // namespace
+
+int run_compare(const CompareArgs& a) {
+    // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
+    if (!(a.target_error > 0) || !std::isfinite(a.target_error))
+        throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
+    // The run is written beside --out and swapped in once it is whole (util/output_folder.h).
+    return run_in_output_folder(a.out, kCompareFiles, [&](const std::filesystem::path& out) {
+        return a.merge.empty() ? run_sweep(a, out) : run_merge(a, out);
+    });
 }
 
 } // namespace shadelab

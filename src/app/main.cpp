@@ -1,4 +1,5 @@
 // shadelab: subcommands, and the mapping of errors to exit codes (0 ok, 1 environment, 2 bad input).
+#include <csignal>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -9,9 +10,14 @@
 #include "app/view_command.h"
 #include "util/allocator.h"
 #include "util/error.h"
+#include "util/interrupt.h"
 
 int main(int argc, char** argv) {
     shadelab::tune_allocator();
+    // A write past RLIMIT_FSIZE then fails with EFBIG and is reported like a full disk, with the old
+    // file kept, instead of killing the process mid-write.
+    std::signal(SIGXFSZ, SIG_IGN);
+    shadelab::exit_on_interrupt();  // Ctrl-C: no temporary file left behind (compare, bench, view set their own)
     CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
     app.require_subcommand(1);
     shadelab::RenderArgs render;

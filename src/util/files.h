@@ -1,12 +1,10 @@
 // Output folders and files, as the command line names them.
 #pragma once
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <system_error>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace shadelab {
@@ -19,21 +17,13 @@ inline void make_folder(const std::filesystem::path& folder) {
     if (ec) throw InputError(folder.string() + ": cannot create folder (" + ec.message() + ")");
 }
 
-// Writes `size` bytes to `path` and closes it before returning, each step checked. A place that cannot
-// be opened was the user's to choose: InputError("PATH: cannot write WHAT (...)"). A write or a close
-// that fails (a full disk; a short text is only written by the close's flush) is the machine's:
-// EnvironmentError("PATH: cannot write WHAT: REASON"), and a partial regular file is removed rather
-// than left looking whole (a device such as /dev/full is left alone).
+// Writes `size` bytes to `path`, replacing it whole or not at all (replace_file in util/atomic_file.h:
+// a temporary file beside it, synced and renamed over it; a symlink's target is replaced and the link
+// kept; the mode kept). A place that cannot be written was the user's to choose:
+// InputError("PATH: cannot write WHAT (...)"). A write, sync, close or rename that fails (a full disk)
+// is the machine's: EnvironmentError("PATH: cannot write WHAT: REASON"), and the old file is as it was.
 inline void write_bytes(const std::filesystem::path& path, const void* data, size_t size, const std::string& what) {
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) throw InputError(path.string() + ": cannot write " + what + " (is the folder there and writable?)");
-    int error = 0;
-    if (std::fwrite(data, 1, size, file) != size) error = errno ? errno : EIO;
-    if (std::fclose(file) != 0 && !error) error = errno ? errno : EIO;
-    if (!error) return;
-    std::error_code ignored;
-    if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);
-    throw EnvironmentError(path.string() + ": cannot write " + what + ": " + std::strerror(error));
+    replace_file(path, data, size, what);
 }
 
 // Text files: results, reports and scenes, which a chart script started next reads whole.
