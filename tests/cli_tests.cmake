@@ -44,6 +44,11 @@ add_test(NAME cli.write_failure_keeps_old COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wr
 set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120)
 add_test(NAME cli.kill_during_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_write.sh $<TARGET_FILE:shadelab> ${OUT} 20 29)
 set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200)
+# Ctrl-C and SIGTERM: compare and bench stop at the next configuration and write what is done, marked
+# incomplete (exit 130, 143); --merge refuses such a shard; render leaves no temporary or partial file.
+add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:shadelab>
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
+set_tests_properties(cli.interrupt PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 150)
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
 set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 # shadelab compare: a trimmed sweep with shards and a merge, a user variant, and its errors.

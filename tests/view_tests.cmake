@@ -45,6 +45,13 @@ add_test(NAME view.hot_reload_survives_broken_shader
                  $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${CMAKE_SOURCE_DIR}/shaders ${VIEW_OUT})
 set_tests_properties(view.hot_reload_survives_broken_shader PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 150)
 
+# SIGINT and SIGTERM close the viewer as closing the window does: exit 0, the screenshot and the saved
+# scene written whole.
+add_test(NAME view.signal_closes_cleanly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/view_signal.sh
+                 $<TARGET_FILE:shadelab> $<TARGET_FILE:png_compare> ${VIEW_OUT})
+set_tests_properties(view.signal_closes_cleanly PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 90)
+
 # Resizing: the window is resized twice while the viewer runs; its last picture is render's at the new size.
 find_package(X11 REQUIRED)
 add_executable(x11_input x11_input.cpp)

@@ -1,6 +1,7 @@
 #include "app/bench_command.h"
 
 #include <algorithm>
+#include <csignal>
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include "render/renderer.h"  // median
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
 #include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/split.h"
@@ -124,7 +126,9 @@ int run_bench_command(const BenchArgs& a) {
     }
     if (plan.shadings.empty()) throw InputError("--shading: no variant given");
     const std::vector<BenchScene> scenes = bench_scenes(plan);
-    // The run is written beside --out and swapped in once it is whole (util/output_folder.h).
+    // The run is written beside --out and swapped in once it is whole (util/output_folder.h). It stops
+    // at its next run of a variant on Ctrl-C or SIGTERM, and writes what it has measured.
+    stop_on_interrupt();
     return run_in_output_folder(a.out, kBenchFiles, [&](const std::filesystem::path& out) { return run_bench_into(a, plan, scenes, out); });
 }
 
@@ -141,6 +145,8 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
     std::vector<Paired> paired;
     nlohmann::json info;
     PipelineCacheProbe cache;
+    size_t total = 0, done = 0;  // runs of a variant on a scene, each glmark2 round counted
+    for (const BenchScene& scene : scenes) total += scene.shadings.size() * size_t(scene.group == "bunny" && a.glmark2 ? a.glmark2_rounds : 1);
     {
         Context ctx = create_context({a.device, validation, {}, {}});
         const AtScopeEnd close{[&] { destroy_context(ctx); }};
@@ -148,14 +154,16 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
         cache = probe_pipeline_cache(ctx);
         std::optional<Glmark2Display> display;  // started at the first bunny, for every glmark2 run
         for (const BenchScene& scene : scenes) {
+            if (interrupt_signal()) break;  // Ctrl-C or SIGTERM: stop here, and write what is measured
             PreparedScene prepared = scene.make();
             // Side by side with glmark2: the machine's speed drifts by more than the difference being
             // measured, so each bunny variant alternates with its glmark2 shading, round after round,
             // and the ratio quoted is the median of the rounds'. The table keeps the first round.
             const bool beside = scene.group == "bunny" && a.glmark2;
             if (beside && !display) display.emplace();
-            for (int round = 1; round <= (beside ? a.glmark2_rounds : 1); ++round) {
+            for (int round = 1; round <= (beside ? a.glmark2_rounds : 1) && !interrupt_signal(); ++round) {
                 for (Shading s : scene.shadings) {
+                    if (interrupt_signal()) break;
                     BenchResult r = run_bench(ctx, scene, prepared, s, a.warmup, a.frames, color_format);
                     std::fprintf(stderr, "  %-12s %-16s %-12s %8.3f ms\n", r.group.c_str(), r.name.c_str(), to_string(s), r.wall_ms.median);
                     if (beside) {
@@ -165,6 +173,7 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
                         paired.push_back({s, round, r.wall_ms, r.cpu_ms, std::move(g)});
                     }
                     if (round == 1) results.push_back(std::move(r));
+                    ++done;
                 }
             }
         }
@@ -178,6 +187,9 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
     j["target"] = a.target;
     j["frames"] = a.frames;
     j["warmup"] = a.warmup;
+    j["complete"] = done == total;
+    j["done"] = done;
+    j["runs"] = total;
     j["results"] = nlohmann::json::array();
     for (const BenchResult& r : results) j["results"].push_back(to_json(r));
 
@@ -251,6 +263,11 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
     write_file(out / "bench.json", j.dump(2) + "\n");
     std::fflush(stdout);  // the chart script writes to the same stdout
     if (!a.no_charts) draw_charts(out);
+    if (const int signal = interrupt_signal(); signal && done < total) {
+        std::fprintf(stderr, "shadelab: interrupted by %s after %zu of %zu runs: %s holds those, marked \"complete\": false\n",
+                     signal == SIGINT ? "SIGINT" : "SIGTERM", done, total, a.out.c_str());
+        return interrupted_exit_code(signal);
+    }
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;

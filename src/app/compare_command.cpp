@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
 #include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/split.h"
@@ -200,6 +202,11 @@ int run_merge(const CompareArgs& a, const std::filesystem::path& out) {
         if (!shard.is_object() || !shard.contains("rows") || !shard["rows"].is_array() || !is("references", &nlohmann::json::is_object) ||
             !is("stability", &nlohmann::json::is_array))
             throw InputError(file.string() + ": not the results.json of shadelab compare (an object with an array of rows)");
+        // An interrupted shard holds part of its configurations: merged, the rest would be missing
+        // from the report without a word, as a missing shard's would.
+        if (shard.value("complete", true) == false)
+            throw InputError(file.string() + ": an incomplete shard (interrupted after " + shard.value("done", nlohmann::json()).dump() + " of " +
+                             shard.value("configurations", nlohmann::json()).dump() + " configurations): run it again, then merge");
         if (doc.is_null()) {
             doc = shard;
             first_file = file.string();
@@ -254,6 +261,9 @@ int run_merge(const CompareArgs& a, const std::filesystem::path& out) {
     doc["rows"] = all_rows;
     doc["recommendation"] = recommendation_json(recs, a.target_error);
     doc["shard"] = "merged from " + std::to_string(a.merge.size());
+    doc["complete"] = true;  // every shard was
+    doc.erase("done");
+    doc.erase("configurations");
     write_outputs(out, doc, rows, !a.no_charts);
     print_recommendation(recs, a.target_error);
     return 0;
@@ -315,6 +325,7 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
 
     const char* validation = std::getenv("SHADELAB_VALIDATION");
     std::vector<Row> rows;
+    size_t total = 0, done = 0;  // configurations (the light arc counts as one)
     nlohmann::json row_docs = nlohmann::json::array(), stability_doc = nlohmann::json::array(), references = nlohmann::json::object();
     std::string device;
     {
@@ -322,9 +333,9 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
         const AtScopeEnd close{[&] { destroy_context(ctx); }};
         device = ctx.properties.deviceName;
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
-        const size_t total = mine.size() + (stability ? 1 : 0);
-        size_t done = 0;
+        total = mine.size() + (stability ? 1 : 0);
         for (const Config& c : mine) {
+            if (interrupt_signal()) break;  // Ctrl-C or SIGTERM: stop here, and write what is done
             const SweepScene& scene = scenes[c.scene];
             const Variant& variant = variants[c.variant];
             const std::string label = scene.name + " " + variant.name + " t" + std::to_string(c.level);
@@ -351,7 +362,7 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
             rows.push_back(std::move(row));
             ++done;
         }
-        if (stability) {
+        if (stability && !interrupt_signal()) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
             // Coarse, but not so coarse that no variant has a highlight left: the first level >= 16.
@@ -367,7 +378,8 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
             }
             ++done;
         }
-        progress(a.quiet, done, total, "done");
+        progress(a.quiet, done, total, interrupt_signal() ? "interrupted" : "done");
+        if (done < total && !a.quiet) std::fprintf(stderr, "\n");
     }
 
     const auto recs = recommend(rows, a.target_error);
@@ -383,12 +395,20 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
                           {"scenes", scene_names},
                           {"variants", variant_names},
                           {"shard", std::to_string(shard) + "/" + std::to_string(shards)},
+                          {"complete", done == total},
+                          {"done", done},
+                          {"configurations", total},
                           {"references", references},
                           {"rows", row_docs},
                           {"stability", stability_doc},
                           {"recommendation", recommendation_json(recs, a.target_error)}};
     write_outputs(out, doc, rows, !a.no_charts);
     print_recommendation(recs, a.target_error);
+    if (const int signal = interrupt_signal(); signal && done < total) {
+        std::fprintf(stderr, "shadelab: interrupted by %s after %zu of %zu configurations: %s holds those, marked \"complete\": false\n",
+                     signal == SIGINT ? "SIGINT" : "SIGTERM", done, total, a.out.c_str());
+        return interrupted_exit_code(signal);
+    }
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;
@@ -402,7 +422,9 @@ int run_compare(const CompareArgs& a) {
     // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
     if (!(a.target_error > 0) || !std::isfinite(a.target_error))
         throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
-    // The run is written beside --out and swapped in once it is whole (util/output_folder.h).
+    // The run is written beside --out and swapped in once it is whole (util/output_folder.h). A sweep
+    // stops at its next configuration on Ctrl-C or SIGTERM, and writes what it has done.
+    if (a.merge.empty()) stop_on_interrupt();
     return run_in_output_folder(a.out, kCompareFiles, [&](const std::filesystem::path& out) {
         return a.merge.empty() ? run_sweep(a, out) : run_merge(a, out);
     });
