@@ -66,6 +66,7 @@ add_library(shadelab_core STATIC
   src/gpu/scene_gpu.cpp
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp
+  src/gpu/glsl_child.cpp
   src/render/prepare.cpp
   src/mesh/optimize.cpp
   src/mesh/back_faces.cpp

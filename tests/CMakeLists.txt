@@ -34,6 +34,9 @@ add_executable(shadelab_unit_tests
   test_bench.cpp
   test_files.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
+# The bounded GLSL compiler (tests/test_glsl.cpp) runs shadelab itself as its child.
+target_compile_definitions(shadelab_unit_tests PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
+add_dependencies(shadelab_unit_tests shadelab)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
 # arrive: the test binaries set their own environment instead (gpu_test_env.cpp), and find their data
 # beside their sources.

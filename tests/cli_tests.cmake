@@ -7,6 +7,11 @@ function(cli_test name rc text)
   add_test(NAME cli.${name} COMMAND ${CLI_EXPECT} ${rc} "${text}" $<TARGET_FILE:shadelab> ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 endfunction()
+# The same, with one more variable (NAME=VALUE) in shadelab's environment.
+function(cli_env_test name rc text variable)
+  add_test(NAME cli.${name} COMMAND ${CLI_EXPECT} ${rc} "${text}" env ${variable} $<TARGET_FILE:shadelab> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+endfunction()
 
 cli_test(default_scene 0 "" render --size 64x48 --output ${OUT}/cli-default.png)
 cli_test(stats 0 "\"nan_pixels\": 0" render --size 64x64 --frames 3 --stats --output ${OUT}/cli-stats.png)
@@ -56,6 +61,14 @@ add_test(NAME cli.compare_trimmed_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/comp
          ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/variants/normalized_phong.frag)
 set_tests_properties(cli.compare_trimmed_sweep PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
+# A --variant whose #defines double at each level: one line past the run-time compiler's bound, within
+# seconds (the bound lowered to 160 MiB, or to 2 s), where it once took 17 GB until killed.
+cli_env_test(compare_variant_too_large 2 "too_large.frag: shader too large to compile (more than 160 MiB of memory"
+         SHADELAB_GLSL_LIMITS=160,30 compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/too_large.frag --out ${OUT}/compare-bad)
+cli_env_test(compare_variant_too_slow 2 "too_large.frag: shader too large to compile (more than 2 s"
+         SHADELAB_GLSL_LIMITS=65536,2 compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/too_large.frag --out ${OUT}/compare-bad)
+cli_env_test(compare_bad_glsl_limits 2 "SHADELAB_GLSL_LIMITS=lots: expected MIB,SECONDS"
+         SHADELAB_GLSL_LIMITS=lots compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-bad)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
 # A list of only commas once reached max_element of an empty vector, and crashed.

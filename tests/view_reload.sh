@@ -2,9 +2,11 @@
 # Shader hot reload survives a broken shader. Run under xvfb_run.sh:
 #   view_reload.sh SHADELAB PNG_COMPARE SHADERS_DIR OUT_DIR
 # The viewer watches a private copy of shaders/. The test breaks lighting.glsl and waits for the
-# error, mends it and waits for the reload, then breaks it again and ends the viewer with SIGTERM. It
-# must exit 0 with no validation message, and its last picture must still equal `render`'s: the last
-# good pipeline kept drawing.
+# error, mends it and waits for the reload, then breaks it again; then it gives lighting.glsl a #define
+# that doubles at each level (2^40 terms), which must be stopped by the run-time compiler's bound
+# (SHADELAB_GLSL_LIMITS, lowered here so that it takes seconds) and reported as too large; and it ends
+# the viewer with SIGTERM. It must exit 0 with no validation message, and its last picture must still
+# equal `render`'s: the last good pipeline kept drawing.
 set -u
 shadelab=$1; compare=$2; shaders=$3; out=$4
 # The watched folder holds the shaders alone: any other file written there would be a change too. The
@@ -12,7 +14,7 @@ shadelab=$1; compare=$2; shaders=$3; out=$4
 root=$(mktemp -d); dir="$root/shaders"; err="$out/view-reload.stderr"
 mkdir "$dir" && cp "$shaders"/* "$dir"/
 : >"$err"  # before the viewer starts: wait_for must never grep a file that is not there yet (below)
-"$shadelab" view --hide-ui --size 96x96 --frames 100000 --shaders "$dir" --screenshot "$out/view-reload.png" 2>"$err" &
+SHADELAB_GLSL_LIMITS=160,30 "$shadelab" view --hide-ui --size 96x96 --frames 100000 --shaders "$dir" --screenshot "$out/view-reload.png" 2>"$err" &
 vpid=$!
 cleanup() { kill "$vpid" 2>/dev/null; rm -rf "$root"; }
 trap cleanup EXIT
@@ -43,6 +45,13 @@ cp "$root/lighting.good" "$root/lighting.new" && mv "$root/lighting.new" "$dir/l
 wait_for "shaders reloaded" 1
 printf '\nvec3 broken(\n' >>"$dir/lighting.glsl"
 wait_for "shader error" 2
+cp "$root/lighting.good" "$root/lighting.bomb"
+{ echo '#define SHADELAB_B0 (1.0)'
+  i=1; while [ $i -le 40 ]; do echo "#define SHADELAB_B$i (SHADELAB_B$((i - 1)) + SHADELAB_B$((i - 1)))"; i=$((i + 1)); done
+  echo 'float shadelab_bomb() { return SHADELAB_B40; }'; } >>"$root/lighting.bomb"
+mv "$root/lighting.bomb" "$dir/lighting.glsl"
+wait_for "shader error" 3
+grep -q "phong.frag: shader too large to compile (more than 160 MiB of memory" "$err" || { echo "not reported as too large"; cat "$err"; exit 1; }
 kill -TERM "$vpid"
 wait "$vpid"; rc=$?
 [ $rc = 0 ] || { echo "viewer exit code $rc"; cat "$err"; exit 1; }

@@ -13,7 +13,7 @@
 #include "app/render_command.h"
 #include "app/tool_script.h"
 #include "compare/results.h"
-#include "gpu/glsl_compiler.h"
+#include "gpu/glsl_child.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/interrupt.h"
@@ -69,8 +69,10 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         claim(v.name);
         v.shading = Shading::Phong;  // phong.vert's inputs: world position, unit normal, object index
         for (bool ids : {false, true}) {
-            GlslResult r = compile_glsl(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
-                                        ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
+            // In a child process bounded in memory and time: a #define that doubles at each level
+            // is one line past the bound, not the machine's memory (gpu/glsl_child.h).
+            GlslResult r = compile_glsl_bounded(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
+                                                ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
             if (!r.ok()) {
                 // One line, as every input error is: glslang's "FILE:LINE: message" lines joined.
                 std::string line, part;

@@ -1,6 +1,7 @@
 // shadelab: subcommands, and the mapping of errors to exit codes (0 ok, 1 environment, 2 bad input).
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 
 #include <CLI/CLI.hpp>
 
@@ -8,11 +9,14 @@
 #include "app/compare_command.h"
 #include "app/render_command.h"
 #include "app/view_command.h"
+#include "gpu/glsl_child.h"
 #include "util/allocator.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 
 int main(int argc, char** argv) {
+    // The bounded GLSL compiler's child (gpu/glsl_child.h): before anything else takes memory.
+    if (argc >= 2 && std::strcmp(argv[1], shadelab::kCompileChildCommand) == 0) return shadelab::run_compile_child(argc, argv);
     shadelab::tune_allocator();
     // A write past RLIMIT_FSIZE then fails with EFBIG and is reported like a full disk, with the old
     // file kept, instead of killing the process mid-write.

@@ -71,6 +71,7 @@ Scene load_scene_for_view(const std::string& path, fs::path& obj_file) {
 
 struct Reload {
     ShaderWatch watch;
+    CompileBound bound = compile_bound_from_env();  // each edit compiled in a child within it
     int generation = 0;               // how many times the folder changed
     std::map<int, int> compiled;      // variant slot -> the generation it was last compiled at
     ShaderOverrides good;             // the last good compile of each variant's shaders
@@ -83,7 +84,7 @@ void refresh_variant(Reload& r, ViewState& st, Shading s) {
     const int slot = variant_slot(s);
     if (r.generation == 0 || r.compiled[slot] == r.generation) return;
     r.compiled[slot] = r.generation;
-    VariantSpirv v = compile_variant(r.watch.dir, s);
+    VariantSpirv v = compile_variant(r.watch.dir, s, &r.bound);
     // Also on stderr, for whoever edits the shader in a terminal next to the window.
     if (v.ok()) {
         r.good[slot] = std::move(v);

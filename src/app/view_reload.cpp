@@ -4,6 +4,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "gpu/glsl_child.h"
 #include "gpu/glsl_compiler.h"
 #include "gpu/pipelines.h"
 
@@ -57,7 +58,7 @@ bool shaders_changed(ShaderWatch& w) {
     return changed;
 }
 
-VariantSpirv compile_variant(const fs::path& dir, Shading shading) {
+VariantSpirv compile_variant(const fs::path& dir, Shading shading, const CompileBound* bound) {
     VariantSpirv out;
     const std::string base = variant_shader_base(shading);
     const std::pair<const char*, VkShaderStageFlagBits> stages[] = {{".vert", VK_SHADER_STAGE_VERTEX_BIT},
@@ -69,7 +70,12 @@ VariantSpirv compile_variant(const fs::path& dir, Shading shading) {
             out.error += (out.error.empty() ? "" : "\n") + path.string() + ": cannot read file";
             continue;
         }
-        GlslResult r = compile_glsl(text, path.string(), stage, {dir});
+        GlslResult r;
+        try {
+            r = bound ? compile_glsl_bounded(text, path.string(), stage, {dir}, {}, *bound) : compile_glsl(text, path.string(), stage, {dir});
+        } catch (const std::exception& e) {  // the child could not be started: a message too
+            r.error = e.what();
+        }
         if (!r.ok()) {
             add_lines(out.error, r.error);
             continue;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/glsl_child.h"
 #include "scene/scene.h"
 
 namespace shadelab {
@@ -28,7 +29,9 @@ struct VariantSpirv {
 };
 
 // Compiles DIR/flat|gouraud|phong .vert and .frag (Blinn-Phong uses phong's), resolving includes
-// in `dir` first. Without WRITE_ID: the viewer never draws the ID attachment.
-VariantSpirv compile_variant(const std::filesystem::path& dir, Shading shading);
+// in `dir` first. Without WRITE_ID: the viewer never draws the ID attachment. With a `bound`, each
+// stage is compiled in a child process within it (gpu/glsl_child.h), as the viewer does; without,
+// in this process.
+VariantSpirv compile_variant(const std::filesystem::path& dir, Shading shading, const CompileBound* bound = nullptr);
 
 } // namespace shadelab
