@@ -67,6 +67,7 @@ add_library(shadelab_core STATIC
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp
   src/gpu/glsl_child.cpp
+  src/gpu/shader_source.cpp
   src/render/prepare.cpp
   src/mesh/optimize.cpp
   src/mesh/back_faces.cpp

@@ -61,7 +61,7 @@ size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene
     const glm::dmat4 vp = view_projection(scene.scene, kWidth, kHeight);
     const glm::vec4 background(glm::vec3(scene.scene.background), 1.0f);
 
-    size_t covered = 0, colour_failures = 0, coverage_failures = 0;
+    size_t covered = 0, colour_failures = 0, coverage_failures = 0, on_terminator = 0;
     double worst = 0;
     int worst_x = -1, worst_y = -1;
     std::ostringstream first_coverage;
@@ -85,7 +85,16 @@ size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene
                 first_coverage << "triangle " << id.y << " of object " << id.x - 1 << " at (" << x << "," << y << ")"
                                << (contains ? "" : " does not contain the centre") << (nearest ? "" : " is not the nearest");
             const glm::vec4 d = glm::abs(gpu.color.pixels[i] - oracle.pixels[i]);
-            const double diff = std::max({d.r, d.g, d.b});
+            double diff = std::max({d.r, d.g, d.b});
+            if (!(diff <= tolerance) && contains) {
+                // On a light's terminator: the picture with that light on its other side.
+                const glm::vec3 other(oracle_color(scene, shading, SHADELAB_TERM_ALL, vp, kWidth, kHeight, x, y, id.x - 1, id.y, kTerminator));
+                const glm::vec3 e = glm::abs(glm::vec3(gpu.color.pixels[i]) - other);
+                if (std::max({e.r, e.g, e.b}) <= tolerance) {
+                    diff = std::max({e.r, e.g, e.b});
+                    ++on_terminator;
+                }
+            }
             if (!(diff <= tolerance)) ++colour_failures;  // written so that NaN fails
             if (!(diff <= worst)) {
                 worst = std::isnan(diff) ? INFINITY : diff;
@@ -94,6 +103,7 @@ size_t expect_matches_oracle(const std::string& name, const PreparedScene& scene
             }
         }
 
+    if (on_terminator) std::printf("%s: %zu of %zu pixels on a terminator match the oracle with its light on the other side\n", name.c_str(), on_terminator, covered);
     EXPECT_EQ(count_nonfinite(gpu.color), 0) << name << ": NaN or infinity on the render target";
     EXPECT_GE(covered, min_covered) << name << ": the object should be on screen";
     EXPECT_EQ(coverage_failures, 0u) << name << ": coverage disagrees with the CPU rasteriser; first: " << first_coverage.str();

@@ -22,6 +22,13 @@ inline constexpr int kHeight = 120;
 inline constexpr double kTolerance = 2.0 / 255.0;
 // lavapipe snaps vertices to 1/256 pixel: a centre this close to an edge may fall either way.
 inline constexpr double kEdgeMarginPx = 1.0 / 64.0;
+// A point where a light's N.L is within this of 0 is on its terminator: the shader's float N.L may fall
+// on either side of 0 there (1e-6 is some 16 roundings of 2^-24, of its cosine and of the interpolated
+// normal), and the diffuse and specular terms are drawn or not with it. Where the specular term is
+// large (V.R > 0: a back-lit rim, a light in the plane), a pixel that fails the oracle as it is may
+// match it with that light on the other side (illuminate's `terminator`): the lights within this of
+// 0 are flipped, and no others, and the pixel must then be within the tolerance.
+inline constexpr double kTerminator = 1e-6;
 
 // A scene from JSON text; relative mesh paths resolve against tests/data.
 Scene scene_from(const std::string& json);

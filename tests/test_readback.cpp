@@ -60,6 +60,16 @@ const OracleCase kOracleScenes[] = {
         "objects": [{"mesh": {"primitive": "plane", "subdivisions": 4}, "scale": 2, "translate": [0, -1, 0]},
                     {"mesh": {"primitive": "sphere"}, "scale": 0.6, "material": {"diffuse": [0.2, 0.4, 1]}}]})"},
     {"obj_no_normals", R"({"camera": {"eye": [1.5, 1.2, 2.5]}, "objects": [{"mesh": {"file": "icosahedron.obj"}}]})"},
+    // A light behind and beside the sphere: the visible rim on the far side from it has N.L < 0 and
+    // V.R > 0, where specular drawn without its N.L > 0 test would show; and the lit crescent's edge is
+    // a terminator where the specular term jumps (tests/oracle_check.cpp's exemption).
+    {"backlit_rim", R"({"lights": [{"position": [2.5, 1, -2.5], "ambient": [0.05, 0.05, 0.05]}],
+        "objects": [{"mesh": {"primitive": "sphere", "segments": 48, "rings": 24}, "material": {"shininess": 8}}]})"},
+    // A directional light that travels in the plane: every pixel is on the terminator (N.L is 0 up to
+    // rounding, of either sign), seen from where V.R > 0, so the specular term is all or nothing there.
+    {"light_in_plane", R"({"camera": {"eye": [2, 2, 3]}, "lights": [{"type": "directional", "direction": [0.8660254037844386, 0.5, 0],
+        "ambient": [0.1, 0.1, 0.1]}], "objects": [{"mesh": {"primitive": "plane", "subdivisions": 4}, "rotate": [0, 0, 30], "scale": 1.5,
+        "material": {"shininess": 8}}]})"},
 };
 
 // Names in test output, rather than gtest's byte dump of the struct.

@@ -1,11 +1,13 @@
 #!/bin/sh
-# Every test: the suite on the default build, the suite again under AddressSanitizer and
+# Every test: the suite on the default build, the mutation harness on it (every break of the lighting
+# contract in tools/mutation_test.py must fail a test), the suite again under AddressSanitizer and
 # UndefinedBehaviorSanitizer, and each libFuzzer target for a bounded time (FUZZ_SECONDS, 60).
 set -eu
 cd "$(dirname "$0")/.."
 fuzz_seconds=${FUZZ_SECONDS:-60}
 
 cmake --preset default && cmake --build --preset default && ctest --preset default
+tools/mutation_test.py build
 cmake --preset asan && cmake --build --preset asan && ctest --preset asan
 cmake --preset fuzz && cmake --build --preset fuzz
 for target in scene obj; do

@@ -119,8 +119,8 @@ PreparedScene reference_scene(const PreparedScene& prepared) {
 
 RenderOptions reference_options(RenderOptions options, Shading variant) {
     options.shading = variant == Shading::BlinnPhong ? Shading::BlinnPhong : Shading::Phong;
-    const auto vert = find_spirv("reference.vert");
-    const auto frag = find_spirv(options.write_ids ? "reference.frag:WRITE_ID" : "reference.frag");
+    const auto vert = builtin_spirv("reference.vert");
+    const auto frag = builtin_spirv(options.write_ids ? "reference.frag:WRITE_ID" : "reference.frag");
     options.vert_spirv.assign(vert.begin(), vert.end());
     options.frag_spirv.assign(frag.begin(), frag.end());
     return options;

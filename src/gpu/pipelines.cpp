@@ -10,7 +10,7 @@ namespace shadelab {
 namespace {
 
 VkShaderModule create_module(const Context& ctx, const std::string& name, std::span<const uint32_t> words) {
-    if (words.empty()) words = find_spirv(name);
+    if (words.empty()) words = builtin_spirv(name);
     if (words.empty()) throw EnvironmentError("internal: no embedded shader " + name);
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = words.size_bytes();

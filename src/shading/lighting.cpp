@@ -35,7 +35,7 @@ glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P) {
 }
 
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                      const Material& material, bool blinn, uint32_t terms) {
+                      const Material& material, bool blinn, uint32_t terms, double terminator) {
     const glm::dvec3 ma = material.ambient;
     const glm::dvec3 md = material.diffuse;
     const glm::dvec3 ms = material.specular;
@@ -55,7 +55,8 @@ glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3
         const double NdotL = glm::dot(unit_N, L);
         if (terms & SHADELAB_TERM_AMBIENT)
             I += la * ma;
-        if (NdotL > 0.0) {
+        const bool lit = std::abs(NdotL) <= terminator ? !(NdotL > 0.0) : NdotL > 0.0;
+        if (lit) {
             if (terms & SHADELAB_TERM_DIFFUSE)
                 I += ld * md * NdotL;
             if (terms & SHADELAB_TERM_SPECULAR) {

@@ -29,8 +29,12 @@ double specular_power(double x, double n);
 glm::dvec3 light_vector(const ShadeLight& light, const glm::dvec3& P);
 
 // The unclamped sum over lights at P with normal N (of any length), seen from `eye`. terms:
-// SHADELAB_TERM_* bits.
+// SHADELAB_TERM_* bits. With `terminator` >= 0, a light whose N.L lies within it of 0 is taken on the
+// other side of its terminator than N.L says: lit where N.L <= 0, unlit where N.L > 0. The shader's
+// float N.L can fall on either side there, and the specular term jumps across it (by ls*ms*(V.R)^n
+// where V.R > 0, as on a back-lit rim): the tests accept either picture on such pixels
+// (tests/oracle_check.cpp).
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                      const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL);
+                      const Material& material, bool blinn, uint32_t terms = SHADELAB_TERM_ALL, double terminator = -1);
 
 } // namespace shadelab

@@ -69,7 +69,7 @@ std::optional<PixelHit> pixel_hit(const PreparedScene& scene, const glm::dmat4& 
 }
 
 glm::dvec3 oracle_color(const PreparedScene& scene, Shading shading, uint32_t terms, const glm::dmat4& view_proj, int width,
-                        int height, int x, int y, uint32_t object, uint32_t tri) {
+                        int height, int x, int y, uint32_t object, uint32_t tri, double terminator) {
     const PreparedObject& o = scene.objects[object];
     const auto idx = triangle(o.mesh, tri);
     const std::vector<ShadeLight> lights = shade_lights(scene.scene.lights);
@@ -87,17 +87,17 @@ glm::dvec3 oracle_color(const PreparedScene& scene, Shading shading, uint32_t te
         const glm::dvec3 p0(o.mesh.positions[idx[0]]), p1(o.mesh.positions[idx[1]]), p2(o.mesh.positions[idx[2]]);
         const glm::dvec3 face = safe_normalize(glm::cross(p1 - p0, p2 - p0));
         const glm::dvec3 C = glm::dvec3(o.model * glm::dvec4((p0 + p1 + p2) / 3.0, 1.0));
-        I = illuminate(C, safe_normalize(o.normal_matrix * face), eye, lights, o.material, false, terms);
+        I = illuminate(C, safe_normalize(o.normal_matrix * face), eye, lights, o.material, false, terms, terminator);
     } else {
         const std::optional<PixelHit> hit = pixel_hit(scene, view_proj, width, height, x, y, object, tri);
         const glm::dvec3 b = hit ? hit->bary : glm::dvec3(1.0 / 3.0);
         if (shading == Shading::Gouraud) {
             // The model per vertex, the unclamped colours interpolated.
-            for (int i = 0; i < 3; ++i) I += b[i] * illuminate(P[i], N[i], eye, lights, o.material, false, terms);
+            for (int i = 0; i < 3; ++i) I += b[i] * illuminate(P[i], N[i], eye, lights, o.material, false, terms, terminator);
         } else {
             const glm::dvec3 Pi = b.x * P[0] + b.y * P[1] + b.z * P[2];
             const glm::dvec3 Ni = safe_normalize(b.x * N[0] + b.y * N[1] + b.z * N[2]);
-            I = illuminate(Pi, Ni, eye, lights, o.material, blinn, terms);
+            I = illuminate(Pi, Ni, eye, lights, o.material, blinn, terms, terminator);
         }
     }
     return glm::clamp(I, 0.0, 1.0);

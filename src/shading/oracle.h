@@ -29,9 +29,10 @@ std::optional<PixelHit> pixel_hit(const PreparedScene& scene, const glm::dmat4& 
                                   uint32_t object, uint32_t tri);
 
 // The model's colour at pixel (x, y) for the given triangle, shaded the way `shading` shades it,
-// clamped to [0,1]. The triangle must be hit (pixel_hit has a value).
+// clamped to [0,1]. The triangle must be hit (pixel_hit has a value). `terminator` as illuminate's
+// (shading/lighting.h), at every point the variant evaluates the model.
 glm::dvec3 oracle_color(const PreparedScene& scene, Shading shading, uint32_t terms, const glm::dmat4& view_proj, int width,
-                        int height, int x, int y, uint32_t object, uint32_t tri);
+                        int height, int x, int y, uint32_t object, uint32_t tri, double terminator = -1);
 
 // Per pixel: (object + 1, triangle) of the nearest front-facing triangle whose edges contain the
 // centre by more than `margin_px`, and whether any front face comes within margin_px of the centre.
