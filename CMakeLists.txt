@@ -69,6 +69,7 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_child.cpp
   src/gpu/shader_source.cpp
   src/render/prepare.cpp
+  src/render/scene_bounds.cpp
   src/mesh/optimize.cpp
   src/mesh/back_faces.cpp
   src/render/renderer.cpp

@@ -24,6 +24,10 @@ bad_input(scene_negative_segments "negative_segments.json: objects[0].mesh.segme
 bad_input(scene_zero_scale "zero_scale.json: objects[0].scale[1]: must not be zero" ${SCENES}/zero_scale.json)
 bad_input(scene_huge_segments "huge_segments.json: objects[0].mesh.segments: too large: at most 4096" ${SCENES}/huge_segments.json)
 bad_input(scene_is_directory "scenes: cannot read file" ${SCENES})
+# A mesh 1e-20 across at the largest scale is still 1e-14 across in world space, where the shader's
+# float lengths underflow: refused with its place, as one framed alone is.
+bad_input(scene_tiny_in_world "tiny_scaled.json: objects[1]: its bounding sphere in world space has radius 7.07107e-15, outside 1e-6 to 1e6"
+          ${SCENES}/tiny_scaled.json)
 bad_input(scene_obj_is_directory "obj_is_directory.json: objects[0].mesh.file: ${SCENES}/.: is a directory, not an OBJ file" ${SCENES}/obj_is_directory.json)
 # OBJ files
 bad_input(obj_index_out_of_range "bad_index.obj:6: vertex index out of range" ${DATA}/bad_index.obj)

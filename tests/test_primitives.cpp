@@ -3,13 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <tuple>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "mesh/normals.h"
 #include "mesh/primitives.h"
 #include "render/prepare.h"
+#include "render/scene_bounds.h"
 #include "util/error.h"
 
 namespace shadelab {
@@ -317,6 +325,95 @@ TEST(PreparedScene, MeshesInAllAreHeldToTheVertexLimit) {
     options.max_vertices = 3 * 2017;
     EXPECT_EQ(prepare_scene(scene, options).objects.size(), 3u);
     EXPECT_EQ(PrepareOptions{}.max_vertices, kMaxMeshVertices);
+    // Normals split vertices at creases: a sphere of 16 x 8 (121 vertices) with a crease angle of 0
+    // gives every face its own corners. The meshes as drawn are held to the limit too.
+    Scene creased;
+    creased.objects.resize(1);
+    creased.objects[0].mesh.segments = 16, creased.objects[0].mesh.rings = 8;
+    creased.objects[0].normals = NormalMode::Angle;
+    creased.objects[0].crease_angle = 0;
+    options.max_vertices = 400;
+    const size_t split = prepare_scene(creased, PrepareOptions{}).objects[0].mesh.positions.size();
+    EXPECT_GT(split, 400u);  // 480
+    EXPECT_THROW(prepare_scene(creased, options), InputError);
+    options.max_vertices = double(split);
+    EXPECT_EQ(prepare_scene(creased, options).objects.size(), 1u);
+}
+
+// What a scene is counted by before any mesh is built must be what the builders build.
+TEST(Primitives, VertexCountsAreKnownBeforeBuilding) {
+    for (int segments : {3, 4, 17, 64})
+        for (int rings : {2, 3, 16, 33}) EXPECT_EQ(double(make_sphere(segments, rings).positions.size()), sphere_vertex_count(segments, rings));
+    for (int s = 0; s <= 5; ++s) EXPECT_EQ(double(make_icosphere(s).positions.size()), icosphere_vertex_count(s)) << s;
+    for (int segments : {3, 5, 48})
+        for (int rings : {3, 7, 24}) EXPECT_EQ(double(make_torus(1, 0.4, segments, rings).positions.size()), torus_vertex_count(segments, rings));
+    EXPECT_EQ(double(make_cube().positions.size()), cube_vertex_count());
+    for (int s : {1, 2, 8, 31}) EXPECT_EQ(double(make_plane(s).positions.size()), plane_vertex_count(s)) << s;
+}
+
+// A file of 300,000 default spheres (600M vertices) is refused at the object where the count passes
+// the limit, before any mesh is built: in a child whose address space is held to 512 MiB more than it
+// has, which building the first 16,635 spheres (2^25 vertices) would pass several times over.
+TEST(PreparedScene, ASceneIsCountedBeforeItsMeshesAreBuilt) {
+    Scene scene;
+    scene.objects.resize(300000);
+    for (Object& o : scene.objects) o.mesh.segments = 64, o.mesh.rings = 32;  // the scene reader's default sphere
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::ifstream status("/proc/self/status");
+        std::string line;
+        rlim_t size = 0;
+        while (std::getline(status, line))
+            if (line.rfind("VmSize:", 0) == 0) size = rlim_t(std::strtoull(line.c_str() + 7, nullptr, 10)) << 10;
+        const rlimit limit{size + (rlim_t(512) << 20), size + (rlim_t(512) << 20)};
+        ::setrlimit(RLIMIT_AS, &limit);
+        PrepareOptions options;
+        options.source = "many.json";
+        try {
+            prepare_scene(scene, options);
+        } catch (const InputError& e) {
+            ::_exit(std::string(e.what()).rfind("many.json: objects[16635]: the scene's meshes pass 33554432 vertices in all", 0) == 0 ? 0 : 2);
+        } catch (const std::bad_alloc&) {
+            ::_exit(3);
+        }
+        ::_exit(4);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "2: another message, 3: out of memory (meshes built before the count), 4: no error";
+}
+
+// Each object's bounding radius in world space is held to 1e-6 .. 1e6 (the scene reader's bounds on
+// lengths), with its place: a mesh 1e-20 across is refused at the largest scale, and one 1e-9 across
+// is accepted at scale 1e6 and refused at 1.
+TEST(PreparedScene, AnObjectsSizeInWorldSpaceIsBounded) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("shadelab-radius-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "nano.obj") << "v 0 0 0\nv 2e-9 0 0\nv 0 2e-9 0\nf 1 2 3\n";
+    Scene scene;
+    scene.objects.resize(2);
+    scene.objects[1].mesh.primitive = Primitive::File;
+    scene.objects[1].mesh.file = dir / "nano.obj";
+    PrepareOptions options;
+    options.source = "nano.json";
+    try {
+        prepare_scene(scene, options);
+        ADD_FAILURE() << "prepared";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "nano.json: objects[1]: its bounding sphere in world space has radius 1.41421e-09, outside 1e-6 to 1e6 "
+                               "(its mesh's size times its scale)");
+    }
+    scene.objects[1].scale = glm::dvec3(1e6);
+    const PreparedScene ok = prepare_scene(scene, options);
+    EXPECT_NEAR(world_radius(ok.objects[1].mesh, ok.objects[1].model), 1.41421e-3, 1e-8);
+    scene.objects[0].scale = glm::dvec3(2e5, 1, 1);  // a unit sphere stretched to 2e5 x 1 x 1: within
+    scene.objects[0].translate = glm::dvec3(1e6, 0, 0);  // far out, which the radius does not count
+    EXPECT_EQ(prepare_scene(scene, options).objects.size(), 2u);
+    scene.objects[0].scale = glm::dvec3(2e6, 1, 1);
+    EXPECT_THROW(prepare_scene(scene, options), InputError);
+    std::filesystem::remove_all(dir);
 }
 
 } // namespace

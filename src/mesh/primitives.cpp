@@ -61,7 +61,7 @@ glm::dvec3 sphere_point(int ring, int rings, int segment, int segments) {
 Mesh make_sphere(int segments, int rings) {
     require(segments >= 3, "sphere: segments must be at least 3 (got " + std::to_string(segments) + ")");
     require(rings >= 2, "sphere: rings must be at least 2 (got " + std::to_string(rings) + ")");
-    require_vertex_count("sphere", 2 + (rings - 1.0) * (segments + 1.0));
+    require_vertex_count("sphere", sphere_vertex_count(segments, rings));
 
     // Vertices: the north pole, rings - 1 interior rings of segments + 1 (the seam column doubled), the
     // south pole. With phi growing from +X towards +Z and theta from +Y down, cross(d/dphi, d/dtheta)
@@ -94,7 +94,7 @@ Mesh make_sphere(int segments, int rings) {
 Mesh make_icosphere(int subdivisions) {
     require(subdivisions >= 0 && subdivisions <= 10,
             "icosphere: subdivisions must be in [0, 10] (got " + std::to_string(subdivisions) + ")");
-    require_vertex_count("icosphere", 10 * std::pow(4.0, subdivisions) + 2);
+    require_vertex_count("icosphere", icosphere_vertex_count(subdivisions));
 
     // The icosahedron's 12 corners are the cyclic permutations of (0, +-1, +-t), t the golden ratio;
     // its faces are listed counter-clockwise seen from outside.
@@ -145,7 +145,7 @@ Mesh make_torus(double major, double minor, int segments, int rings) {
                 std::to_string(minor) + ")");
     require(segments >= 3, "torus: segments must be at least 3 (got " + std::to_string(segments) + ")");
     require(rings >= 3, "torus: rings must be at least 3 (got " + std::to_string(rings) + ")");
-    require_vertex_count("torus", (segments + 1.0) * (rings + 1.0));
+    require_vertex_count("torus", torus_vertex_count(segments, rings));
 
     // u goes around Y (segments), v around the tube (rings); both seams are doubled. The outward normal
     // is n = cos v * d(u) + sin v * Y with d(u) = (cos u, 0, sin u), and the surface p = major d + minor n.
@@ -190,7 +190,7 @@ Mesh make_cube() {
 Mesh make_plane(int subdivisions) {
     require(subdivisions >= 1,
             "plane: subdivisions must be at least 1 (got " + std::to_string(subdivisions) + ")");
-    require_vertex_count("plane", (subdivisions + 1.0) * (subdivisions + 1.0));
+    require_vertex_count("plane", plane_vertex_count(subdivisions));
 
     // cross(d/dz, d/dx) = +Y, so z is the grid's column and x its row. (2i - n) / n hits -1, 0 and 1
     // exactly, so the edges lie exactly on the square.
@@ -204,5 +204,13 @@ Mesh make_plane(int subdivisions) {
     add_grid(mesh, 0, subdivisions, subdivisions);
     return mesh;
 }
+
+// A pole vertex at each end and (segments + 1) per inner ring (the seam column repeats column 0).
+double sphere_vertex_count(int segments, int rings) { return 2 + (rings - 1.0) * (segments + 1.0); }
+// V - E + F = 2 with F = 20 * 4^s and E = 3F / 2.
+double icosphere_vertex_count(int subdivisions) { return 10 * std::pow(4.0, subdivisions) + 2; }
+double torus_vertex_count(int segments, int rings) { return (segments + 1.0) * (rings + 1.0); }
+double cube_vertex_count() { return 24; }
+double plane_vertex_count(int subdivisions) { return (subdivisions + 1.0) * (subdivisions + 1.0); }
 
 } // namespace shadelab

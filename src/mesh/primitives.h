@@ -22,4 +22,12 @@ Mesh make_cube();
 // The square [-1,1]^2 in XZ at y = 0, normal +Y, with subdivisions x subdivisions cells (subdivisions >= 1).
 Mesh make_plane(int subdivisions);
 
+// How many vertices make_* builds for these parameters, known without building it: a scene's meshes
+// are counted against the limit before any is built.
+double sphere_vertex_count(int segments, int rings);
+double icosphere_vertex_count(int subdivisions);
+double torus_vertex_count(int segments, int rings);
+double cube_vertex_count();
+double plane_vertex_count(int subdivisions);
+
 } // namespace shadelab

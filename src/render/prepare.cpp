@@ -8,6 +8,7 @@
 #include "mesh/obj.h"
 #include "mesh/optimize.h"
 #include "mesh/primitives.h"
+#include "render/scene_bounds.h"
 #include "scene/json_text.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
@@ -54,31 +55,56 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     PreparedScene out;
     out.scene = scene;
+    const auto place = [&](size_t i) { return (options.source.empty() ? "" : options.source + ": ") + "objects[" + std::to_string(i) + "]"; };
+    const auto past_limit = [&](size_t i) {
+        return InputError(place(i) + ": the scene's meshes pass " + std::to_string(static_cast<long long>(options.max_vertices)) +
+                          " vertices in all here (a scene may hold as many as one mesh may)");
+    };
+    // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, counted
+    // before any mesh is built: a primitive from its parameters, an OBJ file by reading it (its mesh is
+    // kept for the build). A 4 MB file of 300,000 default spheres would be refused at the 16,636th.
+    std::vector<Mesh> read(scene.objects.size());
     double vertices = 0;
-    for (const Object& o : scene.objects) {
-        PreparedObject p;
-        try {
-            p.mesh = build_mesh(o.mesh);
-        } catch (const InputError& e) {
-            // An OBJ's own message names the OBJ; the scene that asked for it, and where, come first.
-            if (options.source.empty() || o.mesh.primitive != Primitive::File) throw;
-            throw InputError(options.source + ": objects[" + std::to_string(out.objects.size()) + "].mesh.file: " + e.what());
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshSpec& spec = scene.objects[i].mesh;
+        if (spec.primitive == Primitive::File) {
+            try {
+                read[i] = build_mesh(spec);
+            } catch (const InputError& e) {
+                // An OBJ's own message names the OBJ; the scene that asked for it, and where, come first.
+                if (options.source.empty()) throw;
+                throw InputError(place(i) + ".mesh.file: " + e.what());
+            }
+            vertices += double(read[i].positions.size());
+        } else {
+            vertices += primitive_vertex_count(spec);
         }
-        // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, checked
-        // as it grows: a 4 MB file of 300,000 default spheres asked for 600M vertices and was killed at
-        // 13 GB, still growing.
-        vertices += double(p.mesh.positions.size());
-        if (vertices > options.max_vertices)
-            throw InputError((options.source.empty() ? "" : options.source + ": ") + "objects[" + std::to_string(out.objects.size()) +
-                             "]: the scene's meshes pass " + std::to_string(static_cast<long long>(options.max_vertices)) +
-                             " vertices in all here (a scene may hold as many as one mesh may)");
+        if (vertices > options.max_vertices) throw past_limit(i);
+    }
+    // Normals split vertices at creases (up to one copy per face that meets there), so the meshes as
+    // drawn are held to the limit too.
+    vertices = 0;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        PreparedObject p;
+        p.mesh = o.mesh.primitive == Primitive::File ? std::move(read[i]) : build_mesh(o.mesh);
         // A file without normals gets the default averaging; otherwise the scene's choice.
         if (o.normals != NormalMode::Mesh)
             compute_vertex_normals(p.mesh, o.normals, o.crease_angle);
         else if (p.mesh.normals.empty())
             compute_vertex_normals(p.mesh, NormalMode::Angle, o.crease_angle);
+        vertices += double(p.mesh.positions.size());
+        if (vertices > options.max_vertices) throw past_limit(i);
         if (options.optimize_meshes) optimize_mesh(p.mesh);
         p.model = model_matrix(o);
+        // Held to the scene reader's bounds on lengths in world space, as an OBJ framed alone is: the
+        // shader's float lengths of a mesh 1e-20 across at scale 1e6 underflow (ambient light only).
+        if (options.check_world_radius) {
+            const double radius = world_radius(p.mesh, p.model);
+            if (!(radius >= kMinLength && radius <= kMaxMagnitude))
+                throw InputError(place(i) + ": its bounding sphere in world space has radius " + num(radius) +
+                                 ", outside 1e-6 to 1e6 (its mesh's size times its scale)");
+        }
         p.normal_matrix = normal_matrix(p.model);
         p.mirrored = glm::determinant(glm::dmat3(p.model)) < 0.0;
         p.material = o.material;
@@ -98,7 +124,9 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
     object.mesh.primitive = Primitive::File;
     object.mesh.file = obj;
     scene.objects.push_back(object);
-    PreparedScene prepared = prepare_scene(scene, options);
+    PrepareOptions own = options;
+    own.check_world_radius = false;  // held to the same bounds below, with the framing's own message
+    PreparedScene prepared = prepare_scene(scene, own);
 
     // Bounding sphere: the box's centre and the farthest vertex from it.
     const Mesh& mesh = prepared.objects[0].mesh;

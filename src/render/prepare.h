@@ -30,10 +30,12 @@ struct PrepareOptions {
     bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
     std::string source;           // the scene's file, for the message of a scene past the vertex limit
     double max_vertices = kMaxMeshVertices;  // in all the scene's meshes (a test lowers it)
+    bool check_world_radius = true;          // each object's bounding radius in world space within 1e-6 to 1e6
 };
 
 // Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file,
-// and ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all.
+// ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all, which is counted before any
+// mesh is built, and where an object's bounding radius in world space is outside 1e-6 to 1e6.
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = {});
 
 // M = T * Rz * Ry * Rx * S, rotations in degrees.
