@@ -52,6 +52,16 @@ target_compile_definitions(shadelab_input PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM
 target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 shadelab_warnings(shadelab_input)
 
+# Scene -> meshes with normals and matrices, apart from the GPU too: what both renderers draw, and
+# what the third fuzzer prepares.
+add_library(shadelab_prepare STATIC
+  src/render/prepare.cpp
+  src/render/scene_bounds.cpp
+  src/render/auto_tessellation.cpp
+  src/mesh/optimize.cpp)
+target_link_libraries(shadelab_prepare PUBLIC shadelab_input PRIVATE meshoptimizer::meshoptimizer)
+shadelab_warnings(shadelab_prepare)
+
 add_library(shadelab_core STATIC
   src/util/atomic_file.cpp
   src/util/output_folder.cpp
@@ -68,12 +78,8 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/gpu/glsl_child.cpp
   src/gpu/shader_source.cpp
-  src/render/prepare.cpp
-  src/render/scene_bounds.cpp
-  src/mesh/optimize.cpp
   src/mesh/back_faces.cpp
   src/render/renderer.cpp
-  src/render/auto_tessellation.cpp
   src/app/render_command.cpp
   src/compare/reference.cpp
   src/compare/scenes.cpp
@@ -95,7 +101,7 @@ target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # 
 # SHADELAB_BENCH_CHART override them at run time).
 set_source_files_properties(src/app/tool_script.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
-  PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
+  PUBLIC shadelab_prepare Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
     glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits ZLIB::ZLIB Threads::Threads
     meshoptimizer::meshoptimizer)

@@ -10,11 +10,23 @@ cmake --preset default && cmake --build --preset default && ctest --preset defau
 tools/mutation_test.py build
 cmake --preset asan && cmake --build --preset asan && ctest --preset asan
 cmake --preset fuzz && cmake --build --preset fuzz
-for target in scene obj; do
+for target in scene obj prepare; do
   # New inputs go to a scratch folder; the committed corpus stays as it is.
   scratch=build-fuzz/corpus-$target
+  log=build-fuzz/fuzz-$target.log
   mkdir -p "$scratch"
-  build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -timeout=10 \
-    -artifact_prefix=build-fuzz/crash-$target- "$scratch" tests/fuzz/corpus/$target
+  if ! build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -timeout=10 \
+      -artifact_prefix=build-fuzz/crash-$target- "$scratch" tests/fuzz/corpus/$target >"$log" 2>&1; then
+    tail -n 40 "$log"; echo "fuzz_$target failed: $log"; exit 1
+  fi
+  # A target that sees only its harness's coverage loads a few dozen counters: its libraries were
+  # built without -fsanitize=fuzzer-no-link, and the fuzzing has gone blind.
+  counters=$(sed -n 's/.*Loaded 1 modules *(\([0-9]*\) inline 8-bit counters).*/\1/p' "$log" | head -n 1)
+  floor=$(awk -v t="$target" '$1 == t { print $2 }' tests/fuzz/counter_floors)
+  if [ "${counters:-0}" -lt "$floor" ]; then
+    echo "fuzz_$target: ${counters:-no} inline 8-bit counters, fewer than its floor of $floor (tests/fuzz/counter_floors): is its code instrumented?"
+    exit 1
+  fi
+  echo "fuzz_$target: $counters counters (floor $floor); $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
 done
 echo "all tests passed"
