@@ -46,14 +46,15 @@ cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on devic
 # the complete new one.
 add_test(NAME cli.write_failure_keeps_old COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_failure.sh $<TARGET_FILE:shadelab>
          ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
-set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120)
+# COST: the longest tests start first on a fresh clone (ctest orders by the last run's times after that).
+set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120 COST 30)
 add_test(NAME cli.kill_during_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_write.sh $<TARGET_FILE:shadelab> ${OUT} 20 29)
-set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200)
+set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200 COST 60)
 # Ctrl-C and SIGTERM: compare and bench stop at the next configuration and write what is done, marked
 # incomplete (exit 130, 143); --merge refuses such a shard; render leaves no temporary or partial file.
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:shadelab>
          ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
-set_tests_properties(cli.interrupt PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 150)
+set_tests_properties(cli.interrupt PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 150 COST 20)
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
 set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 # shadelab compare: a trimmed sweep with shards and a merge, a user variant, and its errors.
