@@ -16,7 +16,7 @@ list(APPEND SHADELAB_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
-# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, images.
+# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, framing, images.
 add_executable(shadelab_unit_tests
   test_lighting.cpp
   test_primitives.cpp
@@ -26,12 +26,16 @@ add_executable(shadelab_unit_tests
   test_image.cpp
   test_metrics.cpp
   test_compare_cpu.cpp
+  test_timing.cpp
   test_auto_tessellation.cpp
   test_glsl.cpp
   test_flat_mesh.cpp
   test_back_faces.cpp
   test_optimize.cpp
+  test_lod.cpp
+  test_probe.cpp
   test_bench.cpp
+  test_framing.cpp
   test_files.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # The bounded GLSL compiler (tests/test_glsl.cpp) runs shadelab itself as its child.
@@ -43,7 +47,7 @@ add_dependencies(shadelab_unit_tests shadelab)
 gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
-add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_bench_gpu.cpp
+add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_detail.cpp test_bench_gpu.cpp
   test_device_limits.cpp oracle_check.cpp gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each

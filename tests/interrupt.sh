@@ -26,6 +26,17 @@ wait_for() {
     sleep 0.05; i=$((i + 1))
   done
 }
+# wait_done DIR N: until the run staged beside DIR has written the heat maps of N configurations
+# (each configuration's last image), 60 s at most, while $pid runs. compare's progress into a file
+# is a line a scene, so the staged images say how far it is.
+wait_done() {
+  i=0
+  until [ "$(ls "$(dirname "$1")"/."$(basename "$1")".new-*/images 2>/dev/null | grep -c -- '-heat\.png$')" -ge "$2" ]; do
+    kill -0 "$pid" 2>/dev/null || fail "ended before $2 configurations were done"
+    [ $i -lt 1200 ] || fail "timed out waiting for $2 configurations"
+    sleep 0.05; i=$((i + 1))
+  done
+}
 json() { /usr/bin/python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 no_leftovers() {
   if ls -A "$1" | grep -q -e '\.tmp-' -e '\.new-' -e '\.old-'; then ls -A "$1"; fail "leftovers in $1"; fi
@@ -38,7 +49,7 @@ for sig in INT TERM; do
   : >"$log"
   $shadelab compare $sweep --out "$root/cmp-$sig" >/dev/null 2>"$log" &
   pid=$!
-  wait_for "$log" " 2/16 "
+  wait_done "$root/cmp-$sig" 2
   kill -$sig "$pid"
   wait "$pid"; rc=$?; pid=""
   want=130; [ $sig = TERM ] && want=143
@@ -60,7 +71,7 @@ no_leftovers "$root"
 : >"$root/log"
 $shadelab compare $sweep --shard 0/2 --out "$root/s0" >/dev/null 2>"$root/log" &
 pid=$!
-wait_for "$root/log" " 1/8 "
+wait_done "$root/s0" 1
 kill -INT "$pid"; wait "$pid"; rc=$?; pid=""
 [ $rc = 130 ] || { cat "$root/log"; fail "shard 0: exit code $rc"; }
 $shadelab compare $sweep --quiet --shard 1/2 --out "$root/s1" >/dev/null 2>&1 || fail "shard 1"

@@ -57,7 +57,7 @@ MUTATIONS = [
              "out_color = clamp(illuminate(P.xyz, mat3(object.normal_matrix) * in_normal, object_material()), 0.0, 1.0);"),
     Mutation("|N| dropped from the cosines", "shaders/lighting.glsl",
              "float NN = dot(N, N);", "float NN = 1.0;"),
-    Mutation("normal matrix mat3(M), not the inverse transpose", "src/render/prepare.cpp",
+    Mutation("normal matrix mat3(M), not the inverse transpose", "src/scene/transforms.cpp",
              "return glm::transpose(glm::inverse(glm::dmat3(model)));", "return glm::dmat3(model);"),
     Mutation("clockwise face normals (flat)", "src/gpu/scene_gpu.cpp",
              "push(mesh.positions[idx[k]], face_normal(p0, p1, p2),", "push(mesh.positions[idx[k]], face_normal(p0, p2, p1),"),

@@ -14,7 +14,6 @@
 
 #include <sys/utsname.h>
 
-#include "app/tool_script.h"
 #include "bench/bench.h"
 #include "bench/glmark2.h"
 #include "gpu/pipelines.h"
@@ -25,6 +24,7 @@
 #include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/split.h"
+#include "util/tool_script.h"
 
 namespace shadelab {
 

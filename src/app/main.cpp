@@ -14,6 +14,10 @@
 #include "util/error.h"
 #include "util/interrupt.h"
 
+#ifndef SHADELAB_VERSION  // project(VERSION) in CMakeLists.txt
+#define SHADELAB_VERSION "unknown"
+#endif
+
 int main(int argc, char** argv) {
     // The bounded GLSL compiler's child (gpu/glsl_child.h): before anything else takes memory.
     if (argc >= 2 && std::strcmp(argv[1], shadelab::kCompileChildCommand) == 0) return shadelab::run_compile_child(argc, argv);
@@ -22,8 +26,10 @@ int main(int argc, char** argv) {
     // file kept, instead of killing the process mid-write.
     std::signal(SIGXFSZ, SIG_IGN);
     shadelab::exit_on_interrupt();  // Ctrl-C: no temporary file left behind (compare, bench, view set their own)
-    CLI::App app{"shadelab: Phong illumination and flat, Gouraud and Phong shading, on Vulkan"};
+    // Named, so that the usage lines (and the man page made from them) say "shadelab", not the path it ran from.
+    CLI::App app{"shadelab: Phong illumination and flat, Gouraud, Phong and Blinn-Phong shading, on Vulkan", "shadelab"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "shadelab " SHADELAB_VERSION);
     shadelab::RenderArgs render;
     shadelab::add_render_command(app, render);
     shadelab::CompareArgs compare;
@@ -37,6 +43,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // CLI11 says only "A subcommand is required" for a misspelt command, an option before any, or none.

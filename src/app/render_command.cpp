@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <future>
+#include <optional>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +16,7 @@
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/scope.h"
+#include "util/size.h"
 
 namespace shadelab {
 
@@ -35,16 +36,26 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name (default: first discrete GPU, else any)");
 }
 
-void parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
-    static const std::regex form(R"((\d{1,9})x(\d{1,9}))");
-    std::smatch m;
-    if (!std::regex_match(text, m, form)) throw InputError("--size " + text + ": expected WxH, for example 512x512");
-    width = uint32_t(std::stoul(m[1]));
-    height = uint32_t(std::stoul(m[2]));
-    if (width == 0 || height == 0) throw InputError("--size " + text + ": width and height must be at least 1");
-}
-
 namespace {
+
+// Each mesh from a file's level of detail, for --stats: which level, its triangles and its error.
+nlohmann::json detail_json(const PreparedScene& scene) {
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const MeshSpec& spec = scene.scene.objects[i].mesh;
+        if (spec.primitive != Primitive::File) continue;
+        const DetailChoice& d = scene.objects[i].detail;
+        out.push_back({{"object", i},
+                       {"auto", spec.auto_detail},
+                       {"share", d.share},
+                       {"triangles", scene.objects[i].mesh.triangle_count()},
+                       {"authored_triangles", d.authored_triangles},
+                       {"error", d.error},
+                       {"error_px", d.error_px},
+                       {"sloppy", d.sloppy}});
+    }
+    return out;
+}
 
 bool validation_from_env() {
     const char* v = std::getenv("SHADELAB_VALIDATION");
@@ -76,16 +87,18 @@ int run_render(const RenderArgs& a) {
         std::async(std::launch::async, [&a] { return create_context({a.device, validation_from_env(), {}, {}}); });
     PreparedScene scene;
     size_t triangles = 0;
+    PrepareOptions prepare;
+    prepare.view_height = int(options.height);  // for "detail": "auto"
     try {
-        scene = load_prepared(a.scene);
+        scene = load_prepared(a.scene, prepare);
         options.shading = scene.scene.shading;
         if (!a.shading.empty() && !parse_shading(a.shading, options.shading))
             throw InputError("--shading " + a.shading + ": unknown shading (flat, gouraud, phong, blinn-phong)");
         // "tessellation": "auto" depends on the variant and the image size, known only now.
         bool any_auto = false;
         for (const Object& o : scene.scene.objects) any_auto = any_auto || o.mesh.auto_tessellation;
-        PrepareOptions prepare;
         prepare.source = a.scene;
+        prepare.chains = chains_of(scene);  // meshes from files are read and simplified once
         if (any_auto)
             scene = prepare_scene(resolve_auto_tessellation(scene.scene, options.shading, int(options.width), int(options.height)), prepare);
         for (const PreparedObject& o : scene.objects) triangles += o.mesh.triangle_count();
@@ -97,10 +110,12 @@ int run_render(const RenderArgs& a) {
         }
         throw;
     }
+    const nlohmann::json detail = detail_json(scene);
     const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
     phase("scene_ms");
     nlohmann::json stats;
     int64_t nan_pixels = 0;
+    std::optional<uint64_t> covered;  // unknown where it need not be counted, and then at least 1
     // The PNG is deflated and written on a thread of its own while Vulkan shuts down: neither needs the other.
     std::future<void> png;
     double png_ms = 0;
@@ -119,6 +134,13 @@ int run_render(const RenderArgs& a) {
         nan_pixels = count_nonfinite(frame);
         std::vector<uint8_t> rgba8 = encode_rgba8(frame, encoding);
         phase("readback_ms");
+        // Counted from the depth image only where --stats asks for the figure, or where the frame's
+        // statistics show no fragment shaded (or the device has none): a fragment shaded lies in 0..1
+        // in depth, which fails the test (LESS) against the clear value 1 only at exactly 1, so such a
+        // frame covers a pixel. The copy costs a submission (1 to 12 ms at 512x512 on lavapipe) that
+        // a normal render need not pay.
+        if (a.stats || times.fragment_invocations == 0) covered = covered_pixels(renderer);
+        phase("covered_ms");
         png = std::async(std::launch::async, [&a, &png_ms, &options, rgba8 = std::move(rgba8)] {
             const auto t0 = Clock::now();
             write_png(a.output, rgba8, int(options.width), int(options.height));
@@ -144,6 +166,8 @@ int run_render(const RenderArgs& a) {
                  {"vertex_invocations", times.vertex_invocations},
                  {"fragment_invocations", times.fragment_invocations},
                  {"nan_pixels", nan_pixels},
+                 {"covered_pixels", covered.value_or(0)},
+                 {"detail", detail},
                  {"encoding", a.encoding},
                  {"output", a.output}};
     }
@@ -154,6 +178,11 @@ int run_render(const RenderArgs& a) {
     stats["phases"] = phases;
 
     if (a.stats) std::printf("%s\n", stats.dump(2).c_str());
+    // A picture of the background alone is no error (the camera may look away on purpose), but it is
+    // rarely what was meant, and nothing in the PNG's bytes says why.
+    if (covered == 0u)
+        std::fprintf(stderr, "shadelab: warning: %s: no object covers any pixel of %s (it shows only the background)\n",
+                     a.scene.empty() ? "the default scene" : a.scene.c_str(), a.output.c_str());
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;

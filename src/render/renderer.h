@@ -90,6 +90,10 @@ void update_uniforms(Renderer& renderer);
 // frames carry no timestamps or statistics: on lavapipe each costs two scenes more (record_frame), so
 // `bench` times the frames without them, as glmark2's run, and takes the GPU times from a second series.
 FrameTimes render_frames(Renderer& renderer, int frames, bool with_queries = true);
+// Renders one frame and times it as a frame in the middle of render_frames' series is timed: recorded
+// beforehand, and timed from its submission to its fence with the next frame's cull and recording
+// (done, then left unsubmitted) in that time.
+FrameTimes render_steady_frame(Renderer& renderer, bool with_queries = true);
 // Copies the last frame back to the host.
 Readback read_back(Renderer& renderer);
 // The last frame's colour where the host can read it without a copy of its own: in the target itself
@@ -97,6 +101,11 @@ Readback read_back(Renderer& renderer);
 // resize or destroy_renderer. Only for the float target (`render` writes its PNG from it, so that a
 // 512x512 frame costs 1 MiB of fresh memory, the PNG's bytes, not 4 more for a float copy).
 FloatRows color_rows(Renderer& renderer);
+
+// How many pixels of the last frame show an object: those whose depth is nearer than the clear value,
+// 1, which is every pixel a fragment was drawn into (the renderer's pipelines test LESS and write depth).
+// Copies the depth image out in a submission of its own, 4 bytes a pixel; only while no frame is in flight.
+uint64_t covered_pixels(Renderer& renderer);
 
 double median(std::vector<double> values);
 

@@ -3,9 +3,9 @@
 #pragma once
 #include <map>
 
-#include "app/view_reload.h"
-#include "app/view_ui.h"
 #include "render/renderer.h"
+#include "view/reload.h"
+#include "view/ui.h"
 
 namespace shadelab {
 
@@ -38,5 +38,7 @@ void sync_view_uniforms(ViewRenderers& r, const ViewState& st);
 void update_heat_map(ViewRenderers& r, ViewState& st);
 
 size_t triangle_count(const Renderer& r);
+// Each object's level of detail as `r` draws it.
+std::vector<DetailChoice> detail_choices(const Renderer& r);
 
 } // namespace shadelab
