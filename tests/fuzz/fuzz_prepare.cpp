@@ -1,5 +1,7 @@
 // Any bytes as a scene, and an OBJ file it may name, through to prepared meshes: the normals and
-// their creases, the OBJ reader's ear clipping, automatic tessellation. Past the readers is where NaN
+// their creases, the OBJ reader's ear clipping, automatic tessellation, and a mesh file's level of
+// detail ("detail" as a share, or "auto" within max_error_px, simplified here or taken from a chain of
+// levels built from the file, as render and compare take it). Past the readers is where NaN
 // normals and huge allocations come from, so the scene is held to small limits and every prepared
 // mesh is checked: an InputError naming the file, or meshes within the limits, with finite positions
 // and unit normals, and triangles that index them.
@@ -13,8 +15,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "mesh/lod.h"
+#include "mesh/obj.h"
 #include "render/auto_tessellation.h"
 #include "render/prepare.h"
 #include "scene/scene_json.h"
@@ -22,8 +28,10 @@
 
 namespace {
 
-// Small limits, so that a run covers many scenes: 2^16 vertices in all (the program's is 2^25).
+// Small limits, so that a run covers many scenes: 2^16 vertices in all (the program's is 2^25), and a
+// chain of three levels (the program's has seven).
 constexpr double kMaxVertices = 1 << 16;
+const std::vector<double> kChainShares = {1.0, 0.5, 0.25};
 
 // A private folder for the OBJ text, removed when the fuzzer exits.
 const std::filesystem::path& folder() {
@@ -60,15 +68,40 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         // at a size taken from the input's length so that both small and large caps are reached.
         const int side = 16 << (size % 6);
         scene = shadelab::resolve_auto_tessellation(scene, scene.shading, side, side);
-        // Level of detail (issue 28: a mesh's "detail") is chosen inside prepare_scene: once it is there,
-        // its choice belongs here beside the size, and its meshes are checked below like any other.
+        // Level of detail: "auto" chooses for the same image height. Every other input length also gives
+        // each mesh file a chain built from the OBJ, as render's second preparation and compare have.
         shadelab::PrepareOptions options;
         options.source = "fuzz.json";
         options.max_vertices = kMaxVertices;
+        options.view_height = side;
+        if (size % 2) {
+            std::shared_ptr<const shadelab::LodChain> chain;
+            for (const shadelab::Object& o : scene.objects) {
+                if (o.mesh.primitive == shadelab::Primitive::File && !chain) {
+                    try {
+                        chain = std::make_shared<const shadelab::LodChain>(shadelab::build_lod_chain(shadelab::load_obj(obj), kChainShares));
+                    } catch (const shadelab::InputError&) {
+                        break;  // prepare_scene reports the file below, through the scene
+                    }
+                    if (chain->levels.empty() || chain->levels.size() > kChainShares.size() || chain->levels[0].share != 1.0) __builtin_trap();
+                }
+                options.chains.push_back(o.mesh.primitive == shadelab::Primitive::File ? chain : nullptr);
+            }
+        }
         const shadelab::PreparedScene prepared = shadelab::prepare_scene(scene, options);
         double vertices = 0;
-        for (const shadelab::PreparedObject& p : prepared.objects) {
+        for (size_t k = 0; k < prepared.objects.size(); ++k) {
+            const shadelab::PreparedObject& p = prepared.objects[k];
             const shadelab::Mesh& m = p.mesh;
+            // The level drawn is what its choice says: a share in (0, 1], the triangles drawn, no more
+            // than the file's, and finite errors, none at the mesh as authored.
+            if (scene.objects[k].mesh.primitive == shadelab::Primitive::File) {
+                const shadelab::DetailChoice& d = p.detail;
+                if (!(d.share > 0 && d.share <= 1) || d.triangles != m.triangle_count() || d.triangles > d.authored_triangles) __builtin_trap();
+                if (!(std::isfinite(d.error) && d.error >= 0 && std::isfinite(d.error_px) && d.error_px >= 0)) __builtin_trap();
+                if (d.share == 1 && (d.error != 0 || d.triangles != d.authored_triangles)) __builtin_trap();
+                if (!scene.objects[k].mesh.auto_detail && scene.objects[k].mesh.detail >= 1 && d.share != 1) __builtin_trap();
+            }
             vertices += double(m.positions.size());
             if (m.indices.empty() || m.indices.size() % 3 || m.normals.size() != m.positions.size()) __builtin_trap();
             for (uint32_t i : m.indices)
