@@ -29,9 +29,10 @@ wait_for() {
 # wait_done DIR N: until the run staged beside DIR has written the heat maps of N configurations
 # (each configuration's last image), 60 s at most, while $pid runs. compare's progress into a file
 # is a line a scene, so the staged images say how far it is.
+staged() { ls "$(dirname "$1")"/."$(basename "$1")".new-*/images 2>/dev/null | grep -c -- '-heat\.png$'; }
 wait_done() {
   i=0
-  until [ "$(ls "$(dirname "$1")"/."$(basename "$1")".new-*/images 2>/dev/null | grep -c -- '-heat\.png$')" -ge "$2" ]; do
+  until [ "$(staged "$1")" -ge "$2" ]; do
     kill -0 "$pid" 2>/dev/null || fail "ended before $2 configurations were done"
     [ $i -lt 1200 ] || fail "timed out waiting for $2 configurations"
     sleep 0.05; i=$((i + 1))
@@ -50,6 +51,7 @@ for sig in INT TERM; do
   $shadelab compare $sweep --out "$root/cmp-$sig" >/dev/null 2>"$log" &
   pid=$!
   wait_done "$root/cmp-$sig" 2
+  seen=$(staged "$root/cmp-$sig")
   kill -$sig "$pid"
   wait "$pid"; rc=$?; pid=""
   want=130; [ $sig = TERM ] && want=143
@@ -59,8 +61,10 @@ for sig in INT TERM; do
   f="$root/cmp-$sig/results.json"
   [ "$(json "$f" 'd["complete"]')" = False ] || fail "compare, SIG$sig: not marked incomplete"
   done_n=$(json "$f" 'd["done"]'); rows=$(json "$f" 'len(d["rows"])')
-  # The signal came while the third ran (or, on a slow machine, the fourth): it stops after that one.
-  [ "$done_n" -ge 2 ] && [ "$done_n" -le 4 ] && [ "$rows" = "$done_n" ] || fail "compare, SIG$sig: $rows rows for $done_n configurations done"
+  # The signal came once `seen` were done, while the next ran (or, the count and the signal a moment
+  # apart, the one after): it stops after that one, long before the 16th.
+  [ "$done_n" -ge "$seen" ] && [ "$done_n" -le $((seen + 2)) ] && [ "$rows" = "$done_n" ] ||
+    fail "compare, SIG$sig: $rows rows for $done_n configurations done, $seen seen done at the signal"
   [ "$(json "$f" 'd["configurations"]')" = 16 ] || fail "compare, SIG$sig: the configurations' count"
   [ "$(($(wc -l <"$root/cmp-$sig/results.csv") - 1))" = "$done_n" ] || fail "compare, SIG$sig: the CSV's rows"
   [ "$(ls "$root/cmp-$sig/images" | grep -c -- '-t[0-9]*\.png$')" = "$done_n" ] || fail "compare, SIG$sig: the images"
