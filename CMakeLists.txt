@@ -53,7 +53,22 @@ target_compile_definitions(shadelab_input PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM
 target_link_libraries(shadelab_input PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)
 shadelab_warnings(shadelab_input)
 
+# Scene -> meshes with normals and matrices, apart from the GPU too: what both renderers draw, and
+# what the third fuzzer prepares.
+add_library(shadelab_prepare STATIC
+  src/render/prepare.cpp
+  src/render/scene_bounds.cpp
+  src/render/auto_tessellation.cpp
+  src/render/auto_detail.cpp
+  src/scene/transforms.cpp
+  src/mesh/optimize.cpp)
+target_link_libraries(shadelab_prepare PUBLIC shadelab_input PRIVATE meshoptimizer::meshoptimizer)
+shadelab_warnings(shadelab_prepare)
+
 add_library(shadelab_core STATIC
+  src/util/atomic_file.cpp
+  src/util/output_folder.cpp
+  src/util/interrupt.cpp
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/shading/probe.cpp
@@ -65,13 +80,10 @@ add_library(shadelab_core STATIC
   src/gpu/scene_gpu.cpp
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp
-  src/scene/transforms.cpp
-  src/render/prepare.cpp
-  src/mesh/optimize.cpp
+  src/gpu/glsl_child.cpp
+  src/gpu/shader_source.cpp
   src/mesh/back_faces.cpp
   src/render/renderer.cpp
-  src/render/auto_tessellation.cpp
-  src/render/auto_detail.cpp
   src/compare/reference.cpp
   src/compare/scenes.cpp
   src/compare/sweep.cpp
@@ -89,7 +101,7 @@ target_include_directories(shadelab_core SYSTEM PRIVATE ${STB_INCLUDE_DIRS})  # 
 # SHADELAB_BENCH_CHART override them at run time).
 set_source_files_properties(src/util/tool_script.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 target_link_libraries(shadelab_core
-  PUBLIC shadelab_input Vulkan::Vulkan CLI11::CLI11
+  PUBLIC shadelab_prepare Vulkan::Vulkan CLI11::CLI11
   PRIVATE shadelab_shaders
     glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits ZLIB::ZLIB Threads::Threads
     meshoptimizer::meshoptimizer)
@@ -152,6 +164,7 @@ add_custom_target(shadelab_completion ALL DEPENDS shadelab.bash)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shadelab.bash DESTINATION share/bash-completion/completions RENAME shadelab)
 install(FILES tools/charts.py DESTINATION share/shadelab)  # `shadelab compare` draws its charts with it
 install(FILES tools/bench_chart.py DESTINATION share/shadelab)  # `shadelab bench` draws its charts with it
+install(FILES tools/atomic_write.py DESTINATION share/shadelab)  # both scripts write their files through it
 
 if(SHADELAB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -7,6 +7,11 @@ function(cli_test name rc text)
   add_test(NAME cli.${name} COMMAND ${CLI_EXPECT} ${rc} "${text}" $<TARGET_FILE:shadelab> ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 endfunction()
+# The same, with one more variable (NAME=VALUE) in shadelab's environment.
+function(cli_env_test name rc text variable)
+  add_test(NAME cli.${name} COMMAND ${CLI_EXPECT} ${rc} "${text}" env ${variable} $<TARGET_FILE:shadelab> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+endfunction()
 
 cli_test(default_scene 0 "" render --size 64x48 --output ${OUT}/cli-default.png)
 cli_test(stats 0 "\"nan_pixels\": 0" render --size 64x64 --frames 3 --stats --output ${OUT}/cli-stats.png)
@@ -37,6 +42,20 @@ cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /no
 # A write that fails after the open (a full disk) is the environment's: exit 1, naming the file and why.
 cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on device" render --size 16x16 --output /dev/full)
 
+# Files replaced whole or not at all: a failed write (a file-size limit, a full tmpfs) keeps the old
+# file for render, the viewer's save, compare and bench; a render killed with -9 leaves the old PNG or
+# the complete new one.
+add_test(NAME cli.write_failure_keeps_old COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_failure.sh $<TARGET_FILE:shadelab>
+         ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
+# COST: the longest tests start first on a fresh clone (ctest orders by the last run's times after that).
+set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120 COST 30)
+add_test(NAME cli.kill_during_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_write.sh $<TARGET_FILE:shadelab> ${OUT} 20 29)
+set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200 COST 60)
+# Ctrl-C and SIGTERM: compare and bench stop at the next configuration and write what is done, marked
+# incomplete (exit 130, 143); --merge refuses such a shard; render leaves no temporary or partial file.
+add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:shadelab>
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT})
+set_tests_properties(cli.interrupt PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 150 COST 20)
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
 set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 # shadelab compare: a trimmed sweep with shards and a merge, a user variant, and its errors.
@@ -48,6 +67,14 @@ add_test(NAME cli.compare_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_p
          ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
 set_tests_properties(cli.compare_progress PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
+# A --variant whose #defines double at each level: one line past the run-time compiler's bound, within
+# seconds (the bound lowered to 160 MiB, or to 2 s), where it once took 17 GB until killed.
+cli_env_test(compare_variant_too_large 2 "too_large.frag: shader too large to compile (more than 160 MiB of memory"
+         SHADELAB_GLSL_LIMITS=160,30 compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/too_large.frag --out ${OUT}/compare-bad)
+cli_env_test(compare_variant_too_slow 2 "too_large.frag: shader too large to compile (more than 2 s"
+         SHADELAB_GLSL_LIMITS=65536,2 compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/too_large.frag --out ${OUT}/compare-bad)
+cli_env_test(compare_bad_glsl_limits 2 "SHADELAB_GLSL_LIMITS=lots: expected MIB,SECONDS"
+         SHADELAB_GLSL_LIMITS=lots compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-bad)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
 # A list of only commas names no level: refused by name before anything is swept.
@@ -62,7 +89,7 @@ cli_test(compare_bad_detail 2 "--details 2: expected shares of the authored tria
 cli_test(compare_bad_detail_fraction 2 "--details 1/0: expected shares" compare --details 1/0 --out ${OUT}/compare-bad)
 cli_test(compare_detail_twice 2 "--details 0.25: named twice" compare --details 1/4,0.25 --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
-cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+cli_test(compare_unmakeable_out 2 "/proc/no-such: cannot create folder" compare --out /proc/no-such)
 # An OBJ framed alone is never seen edge-on or from behind. Each square, 2 x 2, is framed face-on: its
 # bounding sphere's radius is sqrt 2, the eye sqrt 2 / sin 22.5 deg * 1.05 = 3.8802 from its centre, so
 # its half-side spans 32 / (3.8802 * tan 22.5 deg) = 19.910 pixels of 64, and pixel centres 12.5 to 51.5
@@ -91,6 +118,9 @@ cli_test(bench_unknown_group 2 "--groups teapot: unknown group" bench --groups t
 cli_test(bench_no_group 2 "--groups: no group given" bench --groups , --out ${OUT}/bench-bad)
 cli_test(bench_group_twice 2 "--groups floor: named twice" bench --groups floor,pixels,floor --out ${OUT}/bench-bad)
 cli_test(bench_shading_twice 2 "--shading flat: named twice" bench --groups floor --shading flat,phong,flat --out ${OUT}/bench-bad)
+# tools/atomic_write.py, which the chart scripts write through: whole or not at all, like util/atomic_file.h.
+add_test(NAME cli.atomic_write_py COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_atomic_write.py ${OUT})
+set_tests_properties(cli.atomic_write_py PROPERTIES LABELS cli)
 # tools/cold_start.py: one run of each, the three medians printed; never a speed.
 add_test(NAME cli.cold_start_smoke COMMAND ${CMAKE_SOURCE_DIR}/tools/cold_start.py --runs 1 --warmup 0 $<TARGET_FILE:shadelab> --size 16x16)
 set_tests_properties(cli.cold_start_smoke PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli

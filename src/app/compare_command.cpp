@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,10 +15,12 @@
 #include <unistd.h>
 
 #include "compare/results.h"
-#include "gpu/glsl_compiler.h"
+#include "gpu/glsl_child.h"
 #include "mesh/lod.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/interrupt.h"
+#include "util/output_folder.h"
 #include "util/scope.h"
 #include "util/size.h"
 #include "util/split.h"
@@ -72,8 +75,10 @@ std::vector<Variant> parse_variants(const CompareArgs& a) {
         claim(v.name);
         v.shading = Shading::Phong;  // phong.vert's inputs: world position, unit normal, object index
         for (bool ids : {false, true}) {
-            GlslResult r = compile_glsl(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
-                                        ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
+            // In a child process bounded in memory and time: a #define that doubles at each level
+            // is one line past the bound, not the machine's memory (gpu/glsl_child.h).
+            GlslResult r = compile_glsl_bounded(text.str(), file, VK_SHADER_STAGE_FRAGMENT_BIT, {dir.empty() ? "." : dir},
+                                                ids ? std::vector<std::string>{"WRITE_ID"} : std::vector<std::string>{});
             if (!r.ok()) {
                 // One line, as every input error is: glslang's "FILE:LINE: message" lines joined.
                 std::string line, part;
@@ -177,7 +182,9 @@ void draw_charts(const std::filesystem::path& out) {
     const std::filesystem::path script = find_tool_script("charts.py", "SHADELAB_CHARTS");
     if (script.empty()) return;
     // Exit 3: no matplotlib, which the script has said in its one line; the report is written without charts.
+    // Exit 4: a file it could not write, which it has named: the run fails, as for any file it writes.
     const int status = run_tool_script(script, {out});
+    if (status == 4) throw EnvironmentError(out.string() + ": " + script.string() + " could not write its charts and report");
     if (status != 0 && status != 3) std::fprintf(stderr, "shadelab: charts failed: %s exited with status %d\n", script.c_str(), status);
 }
 
@@ -249,7 +256,12 @@ bool shard_of(const nlohmann::json& doc, int& index, int& count) {
     return true;
 }
 
-int run_merge(const CompareArgs& a) {
+// What a compare run writes into its folder, and nothing else: a re-run replaces the folder whole.
+const std::vector<std::string> kCompareFiles = {"results.csv", "results.json", "report.html", "error_vs_time.png",
+                                                "error_vs_time.svg", "error_vs_triangles.png", "error_vs_triangles.svg",
+                                                "stability.png", "stability.svg", "images", "scenes"};
+
+int run_merge(const CompareArgs& a, const std::filesystem::path& out) {
     // A merge joins finished shards; what would choose a sweep has no say in it, so it is refused
     // rather than ignored.
     const CompareArgs defaults;
@@ -258,7 +270,6 @@ int run_merge(const CompareArgs& a) {
         a.sweep_light != defaults.sweep_light || !a.device.empty())
         throw InputError("--merge joins the shards' results as they are: scenes, --shard, --shading, --variant, --tessellations, "
                          "--details, --size, --frames, --sweep-light and --device belong to the runs that made them");
-    const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<Row> rows;
     nlohmann::json doc, all_rows = nlohmann::json::array();
@@ -286,6 +297,11 @@ int run_merge(const CompareArgs& a) {
         if (!shard.is_object() || !shard.contains("rows") || !shard["rows"].is_array() || !is("references", &nlohmann::json::is_object) ||
             !is("stability", &nlohmann::json::is_array))
             throw InputError(file.string() + ": not the results.json of shadelab compare (an object with an array of rows)");
+        // An interrupted shard holds part of its configurations: merged, the rest would be missing
+        // from the report without a word, as a missing shard's would.
+        if (shard.value("complete", true) == false)
+            throw InputError(file.string() + ": an incomplete shard (interrupted after " + shard.value("done", nlohmann::json()).dump() + " of " +
+                             shard.value("configurations", nlohmann::json()).dump() + " configurations): run it again, then merge");
         if (doc.is_null()) {
             doc = shard;
             first_file = file.string();
@@ -315,7 +331,7 @@ int run_merge(const CompareArgs& a) {
             const nlohmann::json read = row_json(r);
             for (const char* key : {"nonfinite_pixels", "wall_ms_p10", "wall_ms_p90", "timed_frames"}) all_rows.back()[key] = read[key];
         }
-        if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
+        if (std::filesystem::exists(std::filesystem::path(dir) / "images"))
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
                                   std::filesystem::copy_options::update_existing | std::filesystem::copy_options::recursive);
     }
@@ -341,18 +357,16 @@ int run_merge(const CompareArgs& a) {
     doc["rows"] = all_rows;
     doc["recommendation"] = recommendation_json(rows, a.target_error);
     doc["shard"] = "merged from " + std::to_string(a.merge.size());
+    doc["complete"] = true;  // every shard was
+    doc.erase("done");
+    doc.erase("configurations");
     write_outputs(out, doc, rows, !a.no_charts);
     print_recommendation(rows, a.target_error);
     return 0;
 }
 
-} // namespace
-
-int run_compare(const CompareArgs& a) {
-    // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
-    if (!(a.target_error > 0) || !std::isfinite(a.target_error))
-        throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
-    if (!a.merge.empty()) return run_merge(a);
+// The sweep, written into `out` (the staging folder).
+int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
     settings.timing.min_frames = a.frames;
@@ -362,7 +376,6 @@ int run_compare(const CompareArgs& a) {
     settings.finest_level = *std::max_element(levels.begin(), levels.end());
     int shard = 0, shards = 1;
     parse_shard(a.shard, shard, shards);
-    const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<SweepScene> scenes;
     if (a.scenes.empty()) scenes = builtin_scenes(out / "scenes", details);
@@ -405,6 +418,7 @@ int run_compare(const CompareArgs& a) {
 
     const char* validation = std::getenv("SHADELAB_VALIDATION");
     std::vector<Row> rows;
+    size_t total = 0, done = 0;  // configurations (the light arc counts as one)
     nlohmann::json row_docs = nlohmann::json::array(), stability_doc = nlohmann::json::array(), references = nlohmann::json::object();
     std::string device;
     {
@@ -414,14 +428,15 @@ int run_compare(const CompareArgs& a) {
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
         std::set<size_t> timed;  // the scenes with a configuration here: each is timed, after its accuracy, as one more step
         for (const Config& c : mine) timed.insert(c.scene);
-        const size_t total = mine.size() + timed.size() + (stability ? 1 : 0);
-        size_t done = 0;
-        Progress shown{a.quiet, total};
+        total = mine.size() + (stability ? 1 : 0);
+        size_t step = 0;  // the progress bar's: the configurations, each scene's timing and the arc
+        Progress shown{a.quiet, mine.size() + timed.size() + (stability ? 1 : 0)};
         for (const Config& c : mine) {
+            if (interrupt_signal()) break;  // Ctrl-C or SIGTERM: stop here, and write what is done
             const SweepScene& scene = scenes[c.scene];
             const Variant& variant = variants[c.variant];
             const std::string label = scene.name + " " + variant.name + " " + level_stem(scene, c.level);
-            progress(shown, done, scene.name, label);
+            progress(shown, step, scene.name, label);
             const std::string model = variant.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
             auto it = cache.find({c.scene, model});
             if (it == cache.end()) {
@@ -443,24 +458,28 @@ int run_compare(const CompareArgs& a) {
             row_docs.push_back(j);
             rows.push_back(std::move(row));
             ++done;
+            ++step;
         }
         // Speed: each scene's configurations timed together (time_together), rows[i] being mine[i]'s.
+        // After an interrupt only the configurations measured so far are timed (a scene's timing is
+        // bounded by its rule's max_ms per configuration), so that each row written is whole.
         for (size_t s : timed) {
             std::vector<TimingJob> jobs;
-            for (size_t i = 0; i < mine.size(); ++i)
+            for (size_t i = 0; i < rows.size(); ++i)
                 if (mine[i].scene == s) jobs.push_back({&scenes[s], &variants[mine[i].variant], mine[i].level, &rows[i]});
-            progress(shown, done, "timing " + scenes[s].name, "timing " + scenes[s].name);
+            if (jobs.empty()) continue;
+            progress(shown, step, "timing " + scenes[s].name, "timing " + scenes[s].name);
             time_together(ctx, jobs, settings);
-            for (size_t i = 0; i < mine.size(); ++i)
+            for (size_t i = 0; i < rows.size(); ++i)
                 if (mine[i].scene == s) row_docs[i].update(row_json(rows[i]));
-            ++done;
+            ++step;
         }
-        if (stability) {
+        if (stability && !interrupt_signal()) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
             const Level level = arc_level(scene, scene_levels.front());
             const std::string arc = "light arc " + scene.name + " " + level_stem(scene, level);
-            progress(shown, done, arc, arc);
+            progress(shown, step, arc, arc);
             for (const StabilitySeries& s : light_sweep(ctx, scene, variants, level, a.sweep_light, 120.0, settings)) {
                 nlohmann::json j = stability_json(s);
                 j["scene"] = scene.name;
@@ -469,8 +488,10 @@ int run_compare(const CompareArgs& a) {
                 stability_doc.push_back(j);
             }
             ++done;
+            ++step;
         }
-        progress(shown, done, "", "done");
+        progress(shown, step, "", interrupt_signal() ? "interrupted" : "done");
+        if (done < total && !a.quiet && shown.terminal) std::fprintf(stderr, "\n");
     }
 
     // What the sweep was, for --merge to hold its shards to: each scene's source and each variant's name.
@@ -487,17 +508,39 @@ int run_compare(const CompareArgs& a) {
                           {"scenes", scene_names},
                           {"variants", variant_names},
                           {"shard", std::to_string(shard) + "/" + std::to_string(shards)},
+                          {"complete", done == total},
+                          {"done", done},
+                          {"configurations", total},
                           {"references", references},
                           {"rows", row_docs},
                           {"stability", stability_doc},
                           {"recommendation", recommendation_json(rows, a.target_error)}};
     write_outputs(out, doc, rows, !a.no_charts);
     print_recommendation(rows, a.target_error);
+    if (const int signal = interrupt_signal(); signal && done < total) {
+        std::fprintf(stderr, "shadelab: interrupted by %s after %zu of %zu configurations: %s holds those, marked \"complete\": false\n",
+                     signal == SIGINT ? "SIGINT" : "SIGTERM", done, total, a.out.c_str());
+        return interrupted_exit_code(signal);
+    }
     if (int n = validation_message_count(); n > 0) {
         std::fprintf(stderr, "shadelab: %d validation messages\n", n);
         return 3;
     }
     return 0;
+}
+
+} // namespace
+
+int run_compare(const CompareArgs& a) {
+    // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
+    if (!(a.target_error > 0) || !std::isfinite(a.target_error))
+        throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
+    // The run is written beside --out and swapped in once it is whole (util/output_folder.h). A sweep
+    // stops at its next configuration on Ctrl-C or SIGTERM, and writes what it has done.
+    if (a.merge.empty()) stop_on_interrupt();
+    return run_in_output_folder(a.out, kCompareFiles, [&](const std::filesystem::path& out) {
+        return a.merge.empty() ? run_sweep(a, out) : run_merge(a, out);
+    });
 }
 
 } // namespace shadelab

@@ -20,6 +20,7 @@ struct PrepareOptions {
     bool optimize_meshes = true;  // mesh/optimize.h: triangle and vertex order for the rasteriser's caches
     std::string source;           // the scene's file, for the message of a scene past the vertex limit
     double max_vertices = kMaxMeshVertices;  // in all the scene's meshes (a test lowers it)
+    bool check_world_radius = true;          // each object's bounding radius in world space within 1e-6 to 1e6
     // The image height the scene is drawn at: "detail": "auto" chooses its level for it, and
     // DetailChoice::error_px is projected to it. 0: no view known, and "auto" draws the mesh in full.
     int view_height = 0;
@@ -30,7 +31,8 @@ struct PrepareOptions {
 };
 
 // Builds every object's mesh (primitives, OBJ files) and normals. Throws InputError for a bad OBJ file,
-// and ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all.
+// ("SOURCE: objects[i]: ...") where the meshes pass max_vertices in all, which is counted before any
+// mesh is built, and where an object's bounding radius in world space is outside 1e-6 to 1e6.
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options = {});
 
 // Each object's PreparedObject::lod, for PrepareOptions::chains.

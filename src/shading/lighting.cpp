@@ -39,7 +39,7 @@ namespace {
 // The model, once for both entry points: `each` sees every light's terms as they are added.
 template <class EachLight>
 glm::dvec3 model(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                 const Material& material, bool blinn, uint32_t terms, EachLight&& each) {
+                 const Material& material, bool blinn, uint32_t terms, double terminator, EachLight&& each) {
     const glm::dvec3 ma = material.ambient;
     const glm::dvec3 md = material.diffuse;
     const glm::dvec3 ms = material.specular;
@@ -66,7 +66,8 @@ glm::dvec3 model(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye
         t.NdotH = glm::dot(unit_N, t.H);
         if (terms & SHADELAB_TERM_AMBIENT)
             t.ambient = la * ma;
-        if (NdotL > 0.0) {
+        const bool lit = std::abs(NdotL) <= terminator ? !(NdotL > 0.0) : NdotL > 0.0;
+        if (lit) {
             if (terms & SHADELAB_TERM_DIFFUSE)
                 t.diffuse = ld * md * NdotL;
             if (terms & SHADELAB_TERM_SPECULAR) {
@@ -84,17 +85,17 @@ glm::dvec3 model(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye
 } // namespace
 
 glm::dvec3 illuminate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                      const Material& material, bool blinn, uint32_t terms) {
-    return model(P, N, eye, lights, material, blinn, terms, [](const TermsOfLight&) {});
+                      const Material& material, bool blinn, uint32_t terms, double terminator) {
+    return model(P, N, eye, lights, material, blinn, terms, terminator, [](const TermsOfLight&) {});
 }
 
 Evaluation evaluate(const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye, const std::vector<ShadeLight>& lights,
-                    const Material& material, bool blinn, uint32_t terms) {
+                    const Material& material, bool blinn, uint32_t terms, double terminator) {
     Evaluation e;
     e.P = P;
     e.N = safe_normalize(N);
     e.V = safe_normalize(eye - P);
-    e.sum = model(P, N, eye, lights, material, blinn, terms, [&](const TermsOfLight& t) { e.lights.push_back(t); });
+    e.sum = model(P, N, eye, lights, material, blinn, terms, terminator, [&](const TermsOfLight& t) { e.lights.push_back(t); });
     return e;
 }
 

@@ -70,8 +70,8 @@ std::optional<PixelHit> pixel_hit(const PreparedScene& scene, const glm::dmat4& 
 }
 
 glm::dvec3 oracle_color(const PreparedScene& scene, Shading shading, uint32_t terms, const glm::dmat4& view_proj, int width,
-                        int height, int x, int y, uint32_t object, uint32_t tri) {
-    return probe_pixel(scene, shading, terms, view_proj, width, height, x, y, object, tri).value;
+                        int height, int x, int y, uint32_t object, uint32_t tri, double terminator) {
+    return probe_pixel(scene, shading, terms, view_proj, width, height, x, y, object, tri, terminator).value;
 }
 
 Visibility oracle_visibility(const PreparedScene& scene, int width, int height, double margin_px) {

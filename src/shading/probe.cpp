@@ -7,7 +7,7 @@
 namespace shadelab {
 
 PixelProbe probe_pixel(const PreparedScene& scene, Shading shading, uint32_t terms, const glm::dmat4& view_proj, int width, int height,
-                       int x, int y, uint32_t object, uint32_t tri) {
+                       int x, int y, uint32_t object, uint32_t tri, double terminator) {
     PixelProbe out;
     out.object = object;
     out.triangle = tri;
@@ -31,18 +31,18 @@ PixelProbe probe_pixel(const PreparedScene& scene, Shading shading, uint32_t ter
         const glm::dvec3 p0(o.mesh.positions[idx[0]]), p1(o.mesh.positions[idx[1]]), p2(o.mesh.positions[idx[2]]);
         out.face_normal = safe_normalize(o.normal_matrix * safe_normalize(glm::cross(p1 - p0, p2 - p0)));
         out.centroid = glm::dvec3(o.model * glm::dvec4((p0 + p1 + p2) / 3.0, 1.0));
-        out.evaluations.push_back(evaluate(out.centroid, out.face_normal, eye, lights, o.material, false, terms));
+        out.evaluations.push_back(evaluate(out.centroid, out.face_normal, eye, lights, o.material, false, terms, terminator));
         out.sum = out.evaluations[0].sum;
     } else if (shading == Shading::Gouraud) {
         // The model per vertex, the unclamped colours interpolated.
         for (int i = 0; i < 3; ++i) {
-            out.evaluations.push_back(evaluate(out.corners[size_t(i)], N[size_t(i)], eye, lights, o.material, false, terms));
+            out.evaluations.push_back(evaluate(out.corners[size_t(i)], N[size_t(i)], eye, lights, o.material, false, terms, terminator));
             out.sum += b[i] * out.evaluations.back().sum;
         }
     } else {
         const glm::dvec3 P = b.x * out.corners[0] + b.y * out.corners[1] + b.z * out.corners[2];
         out.interpolated_normal = b.x * N[0] + b.y * N[1] + b.z * N[2];
-        out.evaluations.push_back(evaluate(P, safe_normalize(out.interpolated_normal), eye, lights, o.material, blinn, terms));
+        out.evaluations.push_back(evaluate(P, safe_normalize(out.interpolated_normal), eye, lights, o.material, blinn, terms, terminator));
         out.sum = out.evaluations[0].sum;
     }
     out.value = glm::clamp(out.sum, 0.0, 1.0);

@@ -16,6 +16,7 @@ namespace shadelab {
 //   flat: one Evaluation at the centroid with the face normal;
 //   Gouraud: one at each corner with its vertex normal, weighted by the perspective-correct barycentrics;
 //   Phong and Blinn-Phong: one at the interpolated point with the interpolated normal renormalised.
+// `terminator` as illuminate's (shading/lighting.h), at each of those points.
 struct PixelProbe {
     uint32_t object = 0, triangle = 0;
     Shading shading = Shading::Phong;
@@ -29,6 +30,6 @@ struct PixelProbe {
     glm::dvec3 value{0.0};                // clamped to [0,1]: oracle_color's
 };
 PixelProbe probe_pixel(const PreparedScene& scene, Shading shading, uint32_t terms, const glm::dmat4& view_proj, int width, int height,
-                       int x, int y, uint32_t object, uint32_t tri);
+                       int x, int y, uint32_t object, uint32_t tri, double terminator = -1);
 
 } // namespace shadelab
