@@ -29,13 +29,14 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev
 find_package(meshoptimizer CONFIG REQUIRED)
 
 # GLSL -> SPIR-V at build time, embedded in the binary. Each fragment shader is also built with
-# WRITE_ID, which adds the primitive-ID attachment the oracle tests read.
+# WRITE_ID, which adds the primitive-ID attachment the oracle tests read, and each variant with PROBE,
+# which records the lighting probe's pixel (shaders/probe.glsl; Phong's vertex shader needs no change).
 shadelab_add_shaders(shadelab_shaders
   INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders
   MODULES
-    flat.vert flat.frag flat.frag:WRITE_ID
-    gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
-    phong.vert phong.frag phong.frag:WRITE_ID
+    flat.vert flat.frag flat.frag:WRITE_ID flat.vert:PROBE flat.frag:PROBE
+    gouraud.vert gouraud.frag gouraud.frag:WRITE_ID gouraud.vert:PROBE gouraud.frag:PROBE
+    phong.vert phong.frag phong.frag:WRITE_ID phong.frag:PROBE
     reference.vert reference.frag reference.frag:WRITE_ID
     edges.vert edges.frag)  # the viewer's wireframe overlay
 
@@ -57,6 +58,7 @@ add_library(shadelab_core STATIC
   src/shading/lighting.cpp
   src/shading/oracle.cpp
   src/shading/probe.cpp
+  src/shading/probe_report.cpp
   src/image/image.cpp
   src/image/metrics.cpp
   src/gpu/context.cpp
@@ -70,6 +72,7 @@ add_library(shadelab_core STATIC
   src/mesh/optimize.cpp
   src/mesh/back_faces.cpp
   src/render/renderer.cpp
+  src/render/gpu_probe.cpp
   src/render/auto_tessellation.cpp
   src/render/auto_detail.cpp
   src/compare/reference.cpp
@@ -110,6 +113,7 @@ add_library(shadelab_view STATIC
   src/view/window.cpp
   src/view/ui.cpp
   src/view/renderers.cpp
+  src/view/probe_view.cpp
   src/view/viewer.cpp)
 target_link_libraries(shadelab_view PUBLIC shadelab_core PRIVATE glfw PkgConfig::IMGUI)
 # Hot reload watches the source tree's shaders/ by default (--shaders overrides).

@@ -8,6 +8,9 @@
 // from vectors it never normalises (illuminate(), below); the oracle takes the textbook's unit
 // vectors, so the tests check that the two agree.
 #include "scene.glsl"
+#ifdef PROBE
+#include "probe.glsl"
+#endif
 
 // normalize() of a zero vector is undefined in GLSL (NaN on most drivers); a zero vector stays zero,
 // so a degenerate normal or a light at the surface point lights with ambient only instead of NaN.
@@ -113,6 +116,15 @@ vec3 illuminate(vec3 P, vec3 N, Material material) {
             if (specular)
                 I += ls * ms * specular_power(base, n);
         }
+#ifdef PROBE
+        {
+            // What the lines above added, for the probe pixel (shaders/probe.glsl); elsewhere nothing.
+            bool probe_lit = NdotL > 0.0;
+            float probe_power = probe_lit && specular ? specular_power(base, n) : 0.0;
+            probe_light(i, l, NdotL, base, probe_power, (TERMS & SHADELAB_TERM_AMBIENT) != 0 ? la * ma : vec3(0.0),
+                        probe_lit && (TERMS & SHADELAB_TERM_DIFFUSE) != 0 ? ld * md * NdotL : vec3(0.0), ls * ms * probe_power);
+        }
+#endif
     }
     return I;
 }

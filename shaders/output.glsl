@@ -1,5 +1,6 @@
 // Fragment outputs shared by the variants: the clamped colour, and with WRITE_ID the
-// (object + 1, primitive) pair the oracle tests use to know which triangle covers each pixel.
+// (object + 1, primitive) pair the oracle tests use to know which triangle covers each pixel; with
+// PROBE, the probe pixel's record is finished here (shaders/probe.glsl).
 #include "shared.h"
 
 layout(location = 0) out vec4 out_color;
@@ -10,6 +11,12 @@ layout(constant_id = SHADELAB_SPEC_KEEP_NAN) const bool KEEP_NAN = false;
 #ifdef WRITE_ID
 layout(location = 1) out uvec2 out_id;
 #endif
+#ifdef PROBE
+#include "probe.glsl"
+// The fragments that reach the probe pixel are those that pass the depth test when they are shaded, so
+// the nearest is always among them. The picture is the same: no variant writes depth or discards.
+layout(early_fragment_tests) in;
+#endif
 
 void write_output(vec3 I, uint object) {
     vec3 c = clamp(I, 0.0, 1.0);
@@ -17,5 +24,8 @@ void write_output(vec3 I, uint object) {
     out_color = vec4(c, 1.0);
 #ifdef WRITE_ID
     out_id = uvec2(object + 1u, uint(gl_PrimitiveID));
+#endif
+#ifdef PROBE
+    probe_end(I, c, object, uint(gl_PrimitiveID));
 #endif
 }

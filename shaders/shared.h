@@ -33,6 +33,10 @@
 // Descriptor bindings of set 0.
 #define SHADELAB_BINDING_FRAME 0
 #define SHADELAB_BINDING_OBJECTS 1
+// The lighting probe's storage buffer (shaders/probe.glsl), bound only where a probe is pinned.
+#define SHADELAB_BINDING_PROBE 2
+// The fragments at the probe pixel that the probe keeps (the nearest is the one drawn).
+#define SHADELAB_PROBE_FRAGMENTS 16
 
 // Implicit surfaces of the analytic reference (shaders/reference.*, src/compare/reference.h).
 #define SHADELAB_SHAPE_SPHERE 0

@@ -124,3 +124,12 @@ endif()
 add_test(NAME cli.install COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py
          ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_VERSION} ${man_page})
 set_tests_properties(cli.bash_completion cli.install PROPERTIES LABELS cli)
+
+# render --probe: the JSON against the PNG and itself, in each variant; a pixel with no object, or
+# outside the image, is bad input named by its pixel.
+add_test(NAME cli.render_probe COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_probe.py $<TARGET_FILE:shadelab>
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${OUT}/render-probe)
+set_tests_properties(cli.render_probe PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+cli_test(probe_no_object 2 "no object at 2,2" render --size 64x64 --probe 2,2 --output ${OUT}/cli-probe-none.png)
+cli_test(probe_outside 2 "--probe 64,10: outside the 64x64 image" render --size 64x64 --probe 64,10 --output ${OUT}/cli-probe-out.png)
+cli_test(probe_malformed 2 "--probe 3x4: expected X,Y" render --size 64x64 --probe 3x4 --output ${OUT}/cli-probe-bad.png)

@@ -12,7 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "render/auto_tessellation.h"
+#include "render/gpu_probe.h"
 #include "render/renderer.h"
+#include "shading/probe_report.h"
 #include "scene/scene_json.h"
 #include "util/error.h"
 #include "util/scope.h"
@@ -33,6 +35,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
     cmd->add_flag("--stats", a.stats, "Print timing, invocation and NaN statistics as one JSON object");
+    cmd->add_option("--probe", a.probe,
+                    "X,Y: print what the GPU and the oracle evaluate at that pixel (from the top-left) as JSON; with --stats, "
+                    "under \"probe\"");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name (default: first discrete GPU, else any)");
 }
 
@@ -76,6 +81,11 @@ int run_render(const RenderArgs& a) {
     };
     RenderOptions options;
     parse_size(a.size, options.width, options.height);
+    int probe_x = -1, probe_y = -1;
+    if (!a.probe.empty()) {
+        parse_pixel("--probe", a.probe, options.width, options.height, probe_x, probe_y);
+        options.probe = true;
+    }
     // Writing the PNG over the scene it was rendered from would lose the scene without a word.
     std::error_code ec;
     if (!a.scene.empty() && std::filesystem::equivalent(a.scene, a.output, ec))
@@ -114,6 +124,7 @@ int run_render(const RenderArgs& a) {
     const Encoding encoding = a.encoding == "srgb" ? Encoding::Srgb : Encoding::Linear;
     phase("scene_ms");
     nlohmann::json stats;
+    nlohmann::json probe;  // --probe's report
     int64_t nan_pixels = 0;
     std::optional<uint64_t> covered;  // unknown where it need not be counted, and then at least 1
     // The PNG is deflated and written on a thread of its own while Vulkan shuts down: neither needs the other.
@@ -126,8 +137,19 @@ int run_render(const RenderArgs& a) {
         Renderer renderer = create_renderer(ctx, std::move(scene), options);
         const AtScopeEnd destroy{[&] { destroy_renderer(renderer); }};
         phase("renderer_ms");
+        if (options.probe) set_probe_pixel(renderer, probe_x, probe_y);
         FrameTimes times = render_frames(renderer, a.frames);
         phase("frames_ms");
+        if (options.probe) {
+            // Each frame adds its fragments to the record: the last frame, drawn again alone, is the one kept.
+            if (a.frames > 1) {
+                set_probe_pixel(renderer, probe_x, probe_y);
+                render_frames(renderer, 1, false);
+            }
+            const std::optional<ProbeReport> report = probe_report(renderer);
+            if (!report) throw InputError("no object at " + a.probe);
+            probe = probe_json(*report);
+        }
         // Counted and encoded where the frame lies (color_rows), before the renderer is destroyed; only
         // the deflate runs beside the teardown.
         const FloatRows frame = color_rows(renderer);
@@ -177,7 +199,11 @@ int run_render(const RenderArgs& a) {
     phases["png_ms"] = png_ms;
     stats["phases"] = phases;
 
-    if (a.stats) std::printf("%s\n", stats.dump(2).c_str());
+    if (a.stats && !probe.is_null()) stats["probe"] = probe;
+    if (a.stats)
+        std::printf("%s\n", stats.dump(2).c_str());
+    else if (!probe.is_null())
+        std::printf("%s\n", probe.dump(2).c_str());
     // A picture of the background alone is no error (the camera may look away on purpose), but it is
     // rarely what was meant, and nothing in the PNG's bytes says why.
     if (covered == 0u)

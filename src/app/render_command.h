@@ -14,6 +14,7 @@ struct RenderArgs {
     std::string encoding = "linear";
     int frames = 1;
     bool stats = false;
+    std::string probe;  // "X,Y": explain that pixel as JSON on stdout (shading/probe_report.h)
     std::string device;
 };
 

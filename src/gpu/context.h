@@ -30,6 +30,9 @@ struct Context {
     VkDeviceSize max_allocation = 0;
     bool has_primitive_id = false;  // geometryShader: gl_PrimitiveID in fragment shaders
     bool has_statistics = false;    // pipelineStatisticsQuery
+    // fragmentStoresAndAtomics and vertexPipelineStoresAndAtomics: the lighting probe's shaders write a
+    // storage buffer (shaders/probe.glsl), and it needs has_primitive_id too.
+    bool has_probe = false;
 };
 
 // Throws EnvironmentError with one clear line if there is no Vulkan, no suitable device, or no such device.

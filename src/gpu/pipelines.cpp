@@ -51,10 +51,12 @@ const char* variant_shader_base(Shading s) {
 
 PipelineLayout create_pipeline_layout(const Context& ctx) {
     PipelineLayout out;
-    std::array<VkDescriptorSetLayoutBinding, 2> bindings{};
+    std::array<VkDescriptorSetLayoutBinding, 3> bindings{};
     bindings[0] = {SHADELAB_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     bindings[1] = {SHADELAB_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    bindings[2] = {SHADELAB_BINDING_PROBE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set_info.bindingCount = uint32_t(bindings.size());
@@ -80,6 +82,10 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
                            VkPipelineCache cache) {
     if (key.write_ids && !ctx.has_primitive_id)
         throw EnvironmentError("this Vulkan device has no geometryShader feature, needed for primitive IDs");
+    if (key.probe && !ctx.has_probe)
+        throw EnvironmentError("this Vulkan device lacks geometryShader, fragmentStoresAndAtomics or "
+                               "vertexPipelineStoresAndAtomics, which the lighting probe needs");
+    if (key.probe && key.write_ids) throw EnvironmentError("internal: a probe pipeline writes no ID attachment");
     struct Spec {
         int32_t light_count;
         int32_t terms;
@@ -119,7 +125,10 @@ VkPipeline create_pipeline(const Context& ctx, const PipelineLayout& layout, con
     const std::array<VkFormat, 2> color_formats{key.color_format, kIdFormat};
     const std::string base = variant_shader_base(key.shading);
     PipelineState state;
-    state.stages = create_stages(ctx, base + ".vert", base + ".frag" + (key.write_ids ? ":WRITE_ID" : ""), code, &spec_info);
+    // Phong's vertex shader is the same with a probe; flat's and Gouraud's pass it what they lit.
+    const std::string vert = base + ".vert" + (key.probe && key.shading != Shading::Phong && key.shading != Shading::BlinnPhong ? ":PROBE" : "");
+    const std::string frag = base + ".frag" + (key.write_ids ? ":WRITE_ID" : key.probe ? ":PROBE" : "");
+    state.stages = create_stages(ctx, vert, frag, code, &spec_info);
     state.vertex_input = &vertex_input;
     state.color_formats = std::span(color_formats.data(), key.write_ids ? 2 : 1);
     return build_pipeline(ctx, layout, state, cache);

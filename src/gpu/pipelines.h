@@ -13,7 +13,8 @@
 
 namespace shadelab {
 
-// Set 0: the frame's uniform buffer (binding 0) and the objects' storage buffer (binding 1); and the
+// Set 0: the frame's uniform buffer (binding 0), the objects' storage buffer (binding 1) and the
+// lighting probe's (binding 2, written only where a probe is pinned, read only by PROBE shaders); and the
 // push constants of each draw, its material and object index (DrawData in scene.glsl and scene_gpu.h).
 inline constexpr uint32_t kDrawDataSize = 52;
 struct PipelineLayout {
@@ -41,6 +42,7 @@ struct PipelineKey {
     int light_count = 1;                   // 0..SHADELAB_MAX_LIGHTS
     uint32_t terms = SHADELAB_TERM_ALL;    // SHADELAB_TERM_* bits
     bool write_ids = false;                // a second colour attachment, R32G32_UINT (object + 1, primitive)
+    bool probe = false;                    // the PROBE shaders: the probe pixel's record (shaders/probe.glsl)
     VkFormat color_format = VK_FORMAT_R32G32B32A32_SFLOAT;  // kColorFormat or kColorFormat8
     SceneConstants scene;                  // nothing baked by default
 };
@@ -57,7 +59,8 @@ inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 const char* variant_shader_base(Shading shading);
 
 // SPIR-V compiled at run time (gpu/glsl_compiler.h) to use instead of the embedded modules of the
-// key's variant; an empty span keeps the embedded one. It must use the variant's vertex layout.
+// key's variant; an empty span keeps the embedded one. It must use the variant's vertex layout, and for
+// a probe pipeline be compiled with PROBE.
 struct ShaderCode {
     std::span<const uint32_t> vert;
     std::span<const uint32_t> frag;

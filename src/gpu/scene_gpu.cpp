@@ -265,7 +265,8 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
         if (objects.empty()) objects.push_back(ObjectData{});  // a storage buffer may not be empty
         g.objects = create_buffer_with(ctx, objects.data(), objects.size() * sizeof(ObjectData), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-        std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}}};
+        // Two storage buffers: the objects, and the probe's where one is attached (attach_probe).
+        std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}};
         VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pool.maxSets = 1;
         pool.poolSizeCount = uint32_t(sizes.size());
@@ -313,8 +314,20 @@ void destroy_gpu_scene(const Context& ctx, GpuScene& g) {
     }
     destroy_buffer(ctx, g.frame);
     destroy_buffer(ctx, g.objects);
+    destroy_buffer(ctx, g.probe);
     if (g.pool) vkDestroyDescriptorPool(ctx.device, g.pool, nullptr);
     g = GpuScene{};
+}
+
+void attach_probe(const Context& ctx, GpuScene& g, uint32_t vertices) {
+    destroy_buffer(ctx, g.probe);
+    g.probe = create_buffer(ctx, sizeof(ProbeHeader) + VkDeviceSize(vertices) * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::memset(g.probe.mapped, 0, size_t(g.probe.size));
+    static_cast<ProbeHeader*>(g.probe.mapped)->pixel = glm::ivec4(-1, -1, 0, 0);
+    VkDescriptorBufferInfo info{g.probe.buffer, 0, VK_WHOLE_SIZE};
+    const VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, g.set, SHADELAB_BINDING_PROBE, 0, 1,
+                                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &info, nullptr};
+    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
 }
 
 } // namespace shadelab

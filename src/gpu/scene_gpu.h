@@ -37,6 +37,28 @@ struct DrawData {
 static_assert(sizeof(LightData) == 64 && sizeof(FrameData) == 80 + 64 * SHADELAB_MAX_LIGHTS && sizeof(ObjectData) == 128);
 static_assert(offsetof(DrawData, object) == 48 && sizeof(DrawData) == kDrawDataSize);
 
+// std430 mirrors of shaders/probe.glsl: what a PROBE pipeline records at the probe pixel.
+struct ProbeLightData {
+    glm::vec4 l;        // xyz: P to the light, not normalised; w: N.L
+    glm::vec4 cosines;  // x: V.R or N.H, y: the power added
+    glm::vec4 ambient, diffuse, specular;
+};
+struct ProbeFragmentData {
+    glm::vec4 position;  // w: depth
+    glm::vec4 normal;    // w: |N|
+    glm::vec4 eye;       // eye - P; w: its length
+    glm::vec4 sum, value;
+    glm::uvec4 id;       // object, gl_PrimitiveID, lights recorded
+    ProbeLightData lights[SHADELAB_MAX_LIGHTS];
+};
+struct ProbeHeader {
+    glm::ivec4 pixel;
+    glm::uvec4 count;
+    ProbeFragmentData fragments[SHADELAB_PROBE_FRAGMENTS];
+    // then one vec4 a vertex: Gouraud's vertex colours, by gl_VertexIndex
+};
+static_assert(sizeof(ProbeLightData) == 80 && sizeof(ProbeFragmentData) == 96 + 80 * SHADELAB_MAX_LIGHTS);
+
 // One object's share of a MeshBlock, and what its draw and its cull need.
 struct GpuMesh {
     uint32_t block = 0;        // GpuScene::blocks[block] holds its vertices and indices
@@ -72,6 +94,7 @@ struct GpuScene {
     std::vector<MeshBlock> blocks;
     Buffer frame;    // FrameData, persistently mapped
     Buffer objects;  // ObjectData[], persistently mapped
+    Buffer probe;    // ProbeHeader and the vertex colours, persistently mapped; only where a probe is pinned
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
 };
@@ -113,6 +136,10 @@ inline constexpr uint64_t kAllocationsBesideMeshes = 16;
 GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const PreparedScene& scene, Shading shading,
                       double aspect);
 void destroy_gpu_scene(const Context& ctx, GpuScene& scene);
+
+// Creates scene.probe, with room for `vertices` vertex colours after the header, with no probe pixel
+// (-1, -1) yet, and binds it to SHADELAB_BINDING_PROBE; before any frame that uses the set is recorded.
+void attach_probe(const Context& ctx, GpuScene& scene, uint32_t vertices);
 
 // Rewrites half `half` (0 or 1) of each mesh's indices with the triangles that may face the
 // scene's camera (mesh/back_faces.h), and points the meshes' `first` and `count` at it. Call it before

@@ -14,7 +14,7 @@ namespace {
 
 VkPipeline build_renderer_pipeline(const Renderer& r, const SceneConstants& constants) {
     const RenderOptions& o = r.options;
-    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.color_format, constants};
+    PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.probe, o.color_format, constants};
     return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
 }
 
@@ -24,6 +24,23 @@ SceneConstants scene_constants(const Renderer& r) {
     SceneConstants b = r.options.bake_scene ? bake_scene(r.scene) : SceneConstants{};
     b.shininess_bits = shininess_bits(r.scene);
     return b;
+}
+
+// Whether the frames keep each mesh's numbers of the triangles drawn, which turn gl_PrimitiveID back
+// into the mesh's triangle: for the ID attachment and the probe.
+bool numbered(const Renderer& r) { return r.options.write_ids || r.options.probe; }
+
+// Room for Gouraud's vertex colours, by gl_VertexIndex (the vertex's place in its block): every
+// vertex of the scene where it lies in one block. With more, two blocks' vertices would share places.
+uint32_t probe_vertices(const Renderer& r) {
+    if (r.options.shading != Shading::Gouraud) return 0;
+    if (r.gpu.blocks.size() > 1)
+        throw InputError("the Gouraud probe needs the scene's meshes in one memory block, and this one has " +
+                         std::to_string(r.gpu.blocks.size()));
+    uint32_t n = 0;
+    for (const GpuMesh& m : r.gpu.meshes)
+        n = std::max(n, uint32_t(m.base_vertex) + uint32_t(m.vertex_bytes / (6 * sizeof(float))));
+    return n;
 }
 
 // Bytes a pixel in the colour target: 16 in float.
@@ -79,6 +96,7 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
         r.pipeline = build_renderer_pipeline(r, r.constants);
         const double aspect = double(options.width) / double(options.height);
         r.gpu = upload_scene(ctx, r.layout, r.scene, options.shading, aspect);
+        if (options.probe) attach_probe(ctx, r.gpu, probe_vertices(r));
         create_target_and_readback(r);
         r.queries = create_queries(ctx);
 
@@ -126,7 +144,7 @@ void update_uniforms(Renderer& r) {
         std::memcpy(static_cast<ObjectData*>(r.gpu.objects.mapped) + i, &object, sizeof(object));
         r.gpu.meshes[i].draw = draw_data(r.scene.objects[i], uint32_t(i));
     }
-    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids);
+    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, numbered(r));
     // A change the pipeline was specialised to (a baked light moved, a shininess edited in the viewer
     // stopped being whole or needs another bit) needs a new one.
     const SceneConstants constants = scene_constants(r);
@@ -141,7 +159,7 @@ namespace {
 
 // Culls into half `slot` of the index buffers and records the frame that draws it into cmds[slot].
 void prepare_frame(Renderer& r, int slot, bool with_queries) {
-    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, r.options.write_ids, slot);
+    if (r.options.cull_on_cpu) cull_back_faces(r.gpu, r.scene, numbered(r), slot);
     VkCommandBuffer cmd = r.cmds[size_t(slot)];
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -15,6 +15,9 @@ struct RenderOptions {
     Shading shading = Shading::Phong;
     uint32_t terms = SHADELAB_TERM_ALL;
     bool write_ids = false;  // also render the (object + 1, primitive) attachment, for the oracle
+    // Draw with the PROBE shaders, which record what they evaluated at the probe pixel
+    // (render/gpu_probe.h), a pixel set by set_probe_pixel. Not with write_ids. The picture is the same.
+    bool probe = false;
     // Back faces dropped on the CPU before each frame (mesh/back_faces.h), not after lavapipe has
     // shaded their vertices; off leaves culling to the rasteriser alone. The picture is the same.
     bool cull_on_cpu = true;

@@ -15,4 +15,15 @@ void parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
     if (width == 0 || height == 0) throw InputError("--size " + text + ": width and height must be at least 1");
 }
 
+void parse_pixel(const std::string& option, const std::string& text, uint32_t width, uint32_t height, int& x, int& y) {
+    static const std::regex form(R"((\d{1,9}),(\d{1,9}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, form))
+        throw InputError(option + " " + text + ": expected X,Y, a pixel from the top-left corner, for example 256,256");
+    x = int(std::stoul(m[1]));
+    y = int(std::stoul(m[2]));
+    if (uint32_t(x) >= width || uint32_t(y) >= height)
+        throw InputError(option + " " + text + ": outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
+}
+
 } // namespace shadelab
