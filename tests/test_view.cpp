@@ -269,13 +269,44 @@ TEST(ViewCamera, DraggedPointFollowsTheMouseAtItsDepth) {
     EXPECT_NEAR(glm::dot(q - p, forward), 0, 1e-12);  // same depth
 }
 
+// Framed beside the panel: the points' picture lies right of it, centred across the free part, at the
+// height it had; already inside, a point set is only centred.
+TEST(ViewCamera, FramedRightOfThePanel) {
+    std::vector<glm::dvec3> sphere;
+    for (int i = 0; i < 200; ++i) {
+        const double t = i * 0.7, z = 1 - 2 * (i + 0.5) / 200;
+        sphere.push_back(glm::dvec3(std::cos(t) * std::sqrt(1 - z * z), std::sin(t) * std::sqrt(1 - z * z), z));
+    }
+    const double w = 800, h = 600, left = 338;
+    for (const double distance : {3.0, 8.0}) {
+        Camera c;
+        c.eye = {0, 0, distance};
+        const Camera before = c;
+        frame_right_of(c, sphere, w, h, left);
+        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9, b0 = 1e9, b1 = -1e9;
+        for (const glm::dvec3& p : sphere) {
+            glm::dvec2 px, was;
+            ASSERT_TRUE(project_to_pixel(c, p, w, h, px));
+            ASSERT_TRUE(project_to_pixel(before, p, w, h, was));
+            x0 = std::min(x0, px.x), x1 = std::max(x1, px.x), y0 = std::min(y0, px.y), y1 = std::max(y1, px.y);
+            b0 = std::min(b0, was.y), b1 = std::max(b1, was.y);
+        }
+        EXPECT_GE(x0, left) << distance;
+        EXPECT_LE(x1, w) << distance;
+        EXPECT_NEAR((x0 + x1) / 2, (left + w) / 2, 1.0) << distance;
+        EXPECT_NEAR((y0 + y1) / 2, (b0 + b1) / 2, 1.0) << distance;  // no vertical move
+        EXPECT_NEAR(glm::dot(glm::normalize(c.target - c.eye), glm::normalize(before.target - before.eye)), 1.0, 1e-12);
+        if (distance == 8.0) EXPECT_NEAR(glm::length(c.eye - c.target), 8.0, 1e-12);  // it fitted: no zoom
+    }
+}
+
 // A private copy of shaders/ from the embedded sources, for hot reload.
 fs::path copy_shaders(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("shadelab-reload-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (const char* f : {"flat.vert", "flat.frag", "gouraud.vert", "gouraud.frag", "phong.vert", "phong.frag",
-                          "lighting.glsl", "scene.glsl", "output.glsl", "shared.h"}) {
+                          "lighting.glsl", "scene.glsl", "output.glsl", "probe.glsl", "shared.h"}) {
         std::ofstream(dir / f, std::ios::binary) << embedded_glsl(f);
     }
     return dir;
@@ -288,6 +319,9 @@ TEST(HotReload, CompilesEveryVariantFromAFolder) {
         EXPECT_TRUE(v.ok()) << v.error;
         EXPECT_FALSE(v.vert.empty());
         EXPECT_FALSE(v.frag.empty());
+        EXPECT_FALSE(v.probe_vert.empty());  // and with PROBE, for a pinned probe
+        EXPECT_FALSE(v.probe_frag.empty());
+        EXPECT_NE(v.frag, v.probe_frag);
     }
     fs::remove_all(dir);
 }

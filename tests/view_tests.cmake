@@ -86,3 +86,13 @@ add_test(NAME view.shaders_not_a_folder COMMAND ${CLI_EXPECT} 2 "--shaders ${CMA
 add_test(NAME view.shaders_without_lighting COMMAND ${CLI_EXPECT} 2 "scenes: no lighting.glsl there"
                  $<TARGET_FILE:shadelab> view --shaders ${CMAKE_SOURCE_DIR}/scenes --frames 1)
 set_tests_properties(view.shaders_not_a_folder view.shaders_without_lighting PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view)
+
+# The lighting probe on the picture: its arrows' colours next to the probed point, and none without it.
+# 480,200 lies on the lit sphere of scenes/highlight.json, framed right of the panel, away from the highlight
+# (there R points at the eye, and its arrow would be a point).
+foreach(variant phong gouraud)
+  add_test(NAME view.probe_arrows_${variant}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xvfb_run.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_probe.py
+                   $<TARGET_FILE:shadelab> ${VIEW_OUT} ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${variant} 480,200)
+  set_tests_properties(view.probe_arrows_${variant} PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS view TIMEOUT 60)
+endforeach()

@@ -20,6 +20,7 @@ void add_view_command(CLI::App& app, ViewArgs& a) {
     cmd->add_flag("--edges", a.edges, "Start with the edges overlay on");
     cmd->add_flag("--heat", a.heat, "Start with the difference heat map against Phong at high tessellation");
     cmd->add_option("--split", a.split, "Start in split view with this variant right of the divider");
+    cmd->add_option("--probe", a.probe, "X,Y: start with a lighting probe pinned at that window pixel (from the top-left)");
 }
 
 } // namespace shadelab

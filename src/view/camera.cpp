@@ -74,4 +74,39 @@ glm::dvec3 drag_in_view_plane(const Camera& c, glm::dvec3 p, double dx, double d
     return p + b.right * (dx * k) - b.up * (dy * k);
 }
 
+namespace {
+
+// The least and greatest x of the points' pixels; false if none is in front of the eye.
+bool pixel_span(const Camera& c, const std::vector<glm::dvec3>& points, double w, double h, double& x0, double& x1) {
+    x0 = 1e300;
+    x1 = -1e300;
+    for (const glm::dvec3& p : points) {
+        glm::dvec2 px;
+        if (!project_to_pixel(c, p, w, h, px)) continue;
+        x0 = std::min(x0, px.x);
+        x1 = std::max(x1, px.x);
+    }
+    return x0 <= x1;
+}
+
+} // namespace
+
+void frame_right_of(Camera& c, const std::vector<glm::dvec3>& points, double w, double h, double left_px) {
+    const double margin = 8, free = w - left_px - 2 * margin;
+    double x0, x1;
+    if (free <= 0 || !pixel_span(c, points, w, h, x0, x1)) return;
+    // The picture of an object at the target's depth shrinks as 1/distance; a nearer or farther part
+    // shrinks a little more or less, so each step is measured again.
+    for (int step = 0; step < 4 && x1 - x0 > free; ++step) {
+        zoom_camera(c, (x1 - x0) / free * 1.02);
+        pixel_span(c, points, w, h, x0, x1);
+    }
+    for (int step = 0; step < 4; ++step) {
+        const double dx = left_px + margin + free / 2 - (x0 + x1) / 2;
+        if (std::fabs(dx) < 0.5) break;
+        pan_camera(c, dx, 0, h);
+        pixel_span(c, points, w, h, x0, x1);
+    }
+}
+
 } // namespace shadelab

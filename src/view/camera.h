@@ -2,6 +2,8 @@
 // (a light) in the plane of the picture. Plain functions on the scene's Camera, so that what the viewer
 // shows is what a saved scene file renders.
 #pragma once
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
@@ -27,5 +29,11 @@ bool project_to_pixel(const Camera& camera, glm::dvec3 point, double width, doub
 // Moves `point` within the plane through it parallel to the picture, so that its image follows the
 // mouse by (dx, dy) pixels in a view `height_px` tall. A point behind the eye does not move.
 glm::dvec3 drag_in_view_plane(const Camera& camera, glm::dvec3 point, double dx, double dy, double height_px);
+
+// Pans the camera sideways (and moves it back, where they are wider than that part) so that `points`,
+// as it shows them in a width x height view, lie in the part of the picture right of `left_px`, centred
+// across it: where the panel leaves the picture free. Their vertical place and the view's direction
+// stay as they were. Points behind the eye are not counted.
+void frame_right_of(Camera& camera, const std::vector<glm::dvec3>& points, double width, double height, double left_px);
 
 } // namespace shadelab

@@ -69,14 +69,17 @@ VariantSpirv compile_variant(const fs::path& dir, Shading shading) {
             out.error += (out.error.empty() ? "" : "\n") + path.string() + ": cannot read file";
             continue;
         }
-        GlslResult r = compile_glsl(text, path.string(), stage, {dir});
-        if (!r.ok()) {
-            add_lines(out.error, r.error);
-            continue;
+        const bool vert = stage == VK_SHADER_STAGE_VERTEX_BIT;
+        for (const bool probe : {false, true}) {
+            GlslResult r = compile_glsl(text, path.string(), stage, {dir}, probe ? std::vector<std::string>{"PROBE"} : std::vector<std::string>{});
+            if (!r.ok()) {
+                add_lines(out.error, r.error);
+                break;
+            }
+            (probe ? (vert ? out.probe_vert : out.probe_frag) : (vert ? out.vert : out.frag)) = std::move(r.spirv);
         }
-        (stage == VK_SHADER_STAGE_VERTEX_BIT ? out.vert : out.frag) = std::move(r.spirv);
     }
-    if (!out.ok()) out.vert.clear(), out.frag.clear();
+    if (!out.ok()) out = VariantSpirv{{}, {}, {}, {}, out.error};
     return out;
 }
 

@@ -23,12 +23,14 @@ bool shaders_changed(ShaderWatch& watch);
 
 struct VariantSpirv {
     std::vector<uint32_t> vert, frag;  // both empty on failure
+    std::vector<uint32_t> probe_vert, probe_frag;  // the same compiled with PROBE, for a pinned probe
     std::string error;                 // glslang's "file:line: message" lines; empty on success
     bool ok() const { return error.empty(); }
 };
 
 // Compiles DIR/flat|gouraud|phong .vert and .frag (Blinn-Phong uses phong's), resolving includes
-// in `dir` first. Without WRITE_ID: the viewer never draws the ID attachment.
+// in `dir` first, once as they are and once with PROBE. Without WRITE_ID: the viewer never draws the
+// ID attachment.
 VariantSpirv compile_variant(const std::filesystem::path& dir, Shading shading);
 
 } // namespace shadelab

@@ -24,9 +24,11 @@ RenderOptions options_for(const ViewState& st, Shading shading, VkExtent2D exten
 
 Renderer build_variant(Context& ctx, const ViewState& st, Shading shading, VkExtent2D extent, const ShaderOverrides& shaders) {
     RenderOptions o = options_for(st, shading, extent);
+    // A pinned probe draws with the PROBE shaders (not under the heat map, which draws no variant).
+    o.probe = st.probe.pinned && !st.heat;
     if (auto it = shaders.find(variant_slot(shading)); it != shaders.end()) {
-        o.vert_spirv = it->second.vert;
-        o.frag_spirv = it->second.frag;
+        o.vert_spirv = o.probe ? it->second.probe_vert : it->second.vert;
+        o.frag_spirv = o.probe ? it->second.probe_frag : it->second.frag;
     }
     // "tessellation": "auto" resolves per variant and window size, and "detail": "auto" per window height,
     // exactly as `render` resolves them.

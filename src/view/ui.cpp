@@ -175,15 +175,16 @@ void object_section(ViewState& st, PanelActions& a) {
 
 PanelActions draw_panel(ViewState& st) {
     PanelActions a;
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, std::max(float(st.height) - 16, 120.0f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(kPanelMargin, kPanelMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, std::max(float(st.height) - 2 * kPanelMargin, 120.0f)), ImGuiCond_FirstUseEver);
     // In a small window the panel would hide the picture: it starts folded (click its title to open).
-    ImGui::SetNextWindowCollapsed(st.width < 600, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(st.width < kPanelOpenWidth, ImGuiCond_FirstUseEver);
     ImGui::Begin("shadelab");
 
     ImGui::Text("%s", st.device.c_str());
     ImGui::Text("%ux%u  %zu triangles", st.width, st.height, st.triangles);
     ImGui::Text("frame: CPU %.2f ms, GPU %.2f ms", st.cpu_ms, st.gpu_ms);
+    probe_section(st);
 
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
         a.rebuild |= shading_combo("variant", st.scene.shading);

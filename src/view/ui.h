@@ -14,6 +14,7 @@
 #include "render/prepare.h"
 #include "scene/scene.h"
 #include "shared.h"
+#include "view/probe_view.h"
 
 namespace shadelab {
 
@@ -35,6 +36,7 @@ struct ViewState {
     // renderer: the detail slider picks among them, "auto" again as the camera moves.
     std::map<std::filesystem::path, std::shared_ptr<const LodChain>> chains;
     int dragged_light = -1;          // a point light being dragged in the view
+    ViewProbe probe;                 // the lighting probe, pinned or not (view/probe_view.h)
     bool dragging_divider = false;
 
     // Shown in the panel.
@@ -47,6 +49,12 @@ struct ViewState {
     std::string shader_error;          // the last failed compile; empty once one succeeds
     std::string status;                // what the last screenshot or save did
 };
+
+// The panel's place at start: at (kPanelMargin, kPanelMargin), kPanelWidth wide, open where the window
+// is at least kPanelOpenWidth wide (folded in a smaller one, where it would hide the picture).
+inline constexpr float kPanelMargin = 8;
+inline constexpr float kPanelWidth = 330;
+inline constexpr uint32_t kPanelOpenWidth = 600;
 
 struct PanelActions {
     bool uniforms = false;    // camera, lights, materials or background changed

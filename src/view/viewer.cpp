@@ -85,16 +85,47 @@ std::string save_scene(const fs::path& path, const ViewState& st, VkExtent2D ext
     return line;
 }
 
+// Every vertex of the scene's objects, in world space.
+std::vector<glm::dvec3> world_points(const PreparedScene& scene) {
+    std::vector<glm::dvec3> out;
+    for (const PreparedObject& o : scene.objects)
+        for (const glm::vec3& p : o.mesh.positions) out.push_back(glm::dvec3(o.model * glm::dvec4(glm::dvec3(p), 1.0)));
+    return out;
+}
+
 double seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Mouse and keys outside the panel: orbit (left), pan (right or middle), zoom (wheel), R, S, F12, Esc.
+// Whether the mouse is on a light's marker or the split divider, which a click drags instead of probing.
+bool on_a_handle(const ViewState& st, ImVec2 mouse) {
+    if (st.split && std::fabs(mouse.x - st.divider * float(st.width)) < 6) return true;
+    for (const Light& l : st.scene.lights) {
+        glm::dvec2 px;
+        if (l.type == LightType::Point && project_to_pixel(st.scene.camera, l.position, st.width, st.height, px) &&
+            glm::length(px - glm::dvec2(mouse.x, mouse.y)) < 10)
+            return true;
+    }
+    return false;
+}
+
+// Mouse and keys outside the panel: orbit (left), pan (right or middle), zoom (wheel), R, S, F12, Esc;
+// a click (left, or P) pins the probe, right-click or Esc removes it.
 bool handle_input(GLFWwindow* window, ViewState& st, PanelActions& a) {
     ImGuiIO& io = ImGui::GetIO();
     bool camera = false;
+    const auto probe_here = [&] { pin_probe(st, int(std::floor(io.MousePos.x)), int(std::floor(io.MousePos.y))); };
+    if (!io.WantCaptureMouse && st.dragged_light < 0 && !st.dragging_divider) {
+        // A click is a press and release that moved under 3 pixels; a longer drag turns the camera.
+        if (ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9 && !on_a_handle(st, io.MousePos)) probe_here();
+        if (ImGui::IsMouseReleased(1) && io.MouseDragMaxDistanceSqr[1] < 9) remove_probe(st);
+    }
     if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+            if (st.probe.pinned) remove_probe(st);
+            else glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
+        if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && !io.WantCaptureMouse) probe_here();
         if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) a.reset_camera = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) a.save = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) a.screenshot = true;
@@ -146,6 +177,12 @@ int run_view(const ViewArgs& a) {
             throw InputError("--split " + a.split + ": unknown shading (flat, gouraud, phong, blinn-phong)");
         st.split = true;
     }
+    // The probe's pixel is the window's, checked against the size asked for.
+    if (!a.probe.empty()) {
+        int x = 0, y = 0;
+        parse_pixel("--probe", a.probe, width, height, x, y);
+        pin_probe(st, x, y);
+    }
     g_stop = false;
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
@@ -162,6 +199,13 @@ int run_view(const ViewArgs& a) {
         // The same prepare_scene of the same scene as render's, so --hide-ui draws render's picture.
         ensure_chains(st);
         views = build_view_renderers(win.ctx, st, extent, reload.good);
+        // With the panel open at start, the model is framed in the part of the window it leaves free,
+        // once: hiding or showing the panel later moves no camera, and --hide-ui keeps render's picture.
+        if (!a.hide_ui && extent.width >= kPanelOpenWidth) {
+            frame_right_of(st.scene.camera, world_points(views.left.scene), extent.width, extent.height, kPanelMargin + kPanelWidth);
+            st.home = st.scene.camera;
+            sync_view_uniforms(views, st);
+        }
         st.triangles = triangle_count(views.left);
         st.details = detail_choices(views.left);
         if (!reload.watch.dir.empty()) std::fprintf(stderr, "shadelab: watching %s for shader changes\n", reload.watch.dir.string().c_str());
@@ -205,7 +249,10 @@ int run_view(const ViewArgs& a) {
                 moved = draw_view_overlays(st);
             }
             moved |= handle_input(win.window, st, act);
+            if (!a.hide_ui) draw_probe_arrows(st);
             ImGui::Render();
+            // A probe pinned or removed: the renderers draw with the PROBE shaders only while one is.
+            if ((st.probe.pinned && !st.heat) != views.left.options.probe) act.rebuild = true;
 
             if (act.reset_camera) {
                 st.scene.camera = st.home;
@@ -245,6 +292,7 @@ int run_view(const ViewArgs& a) {
                 }
             }
             update_heat_map(views, st);
+            prepare_probe(st, views);
 
             ViewFrame f;
             f.left = &views.left;
@@ -260,6 +308,7 @@ int run_view(const ViewArgs& a) {
             const FrameStats stats = draw_view_frame(win, f);
             resize = stats.out_of_date;
             if (!stats.presented) continue;
+            read_probes(st, views);
             st.cpu_ms = stats.cpu_ms;
             st.gpu_ms = stats.gpu_ms;
             have_shot = f.screenshot;

@@ -19,6 +19,7 @@ struct ViewArgs {
     std::string split;                     // non-empty: start split, this variant on the right
     bool edges = false;                    // start with the edges overlay on
     bool heat = false;                     // start with the heat map on
+    std::string probe;                     // "X,Y": start with a probe pinned at that window pixel
 };
 
 // Throws InputError or EnvironmentError (no display, no device); returns the exit code otherwise.
