@@ -70,19 +70,24 @@ VariantSpirv compile_variant(const fs::path& dir, Shading shading, const Compile
             out.error += (out.error.empty() ? "" : "\n") + path.string() + ": cannot read file";
             continue;
         }
-        GlslResult r;
-        try {
-            r = bound ? compile_glsl_bounded(text, path.string(), stage, {dir}, {}, *bound) : compile_glsl(text, path.string(), stage, {dir});
-        } catch (const std::exception& e) {  // the child could not be started: a message too
-            r.error = e.what();
+        const bool vert = stage == VK_SHADER_STAGE_VERTEX_BIT;
+        for (const bool probe : {false, true}) {
+            const std::vector<std::string> defines = probe ? std::vector<std::string>{"PROBE"} : std::vector<std::string>{};
+            GlslResult r;
+            try {
+                r = bound ? compile_glsl_bounded(text, path.string(), stage, {dir}, defines, *bound)
+                          : compile_glsl(text, path.string(), stage, {dir}, defines);
+            } catch (const std::exception& e) {  // the child could not be started: a message too
+                r.error = e.what();
+            }
+            if (!r.ok()) {
+                add_lines(out.error, r.error);
+                break;
+            }
+            (probe ? (vert ? out.probe_vert : out.probe_frag) : (vert ? out.vert : out.frag)) = std::move(r.spirv);
         }
-        if (!r.ok()) {
-            add_lines(out.error, r.error);
-            continue;
-        }
-        (stage == VK_SHADER_STAGE_VERTEX_BIT ? out.vert : out.frag) = std::move(r.spirv);
     }
-    if (!out.ok()) out.vert.clear(), out.frag.clear();
+    if (!out.ok()) out = VariantSpirv{{}, {}, {}, {}, out.error};
     return out;
 }
 
