@@ -122,6 +122,7 @@ add_library(shadelab_view STATIC
   src/view/reload.cpp
   src/view/heatmap.cpp
   src/view/detail.cpp
+  src/view/keys.cpp
   src/view/window.cpp
   src/view/ui.cpp
   src/view/renderers.cpp

@@ -62,7 +62,7 @@ void key(Display* d, Window w, const char* name) {
     e.xkey.type = KeyPress;
     XSendEvent(d, w, True, KeyPressMask, &e);
     XSync(d, False);
-    pause(100);  // a few frames see the key down
+    pause(5);  // a tap shorter than a frame: the viewer must act on it all the same (view/keys.h)
     e.xkey.type = KeyRelease;
     XSendEvent(d, w, True, KeyReleaseMask, &e);
     XSync(d, False);

@@ -20,6 +20,7 @@
 #include "util/size.h"
 #include "view/camera.h"
 #include "view/detail.h"
+#include "view/keys.h"
 #include "view/reload.h"
 #include "view/renderers.h"
 #include "view/ui.h"
@@ -121,15 +122,19 @@ bool handle_input(GLFWwindow* window, ViewState& st, PanelActions& a) {
         if (ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9 && !on_a_handle(st, io.MousePos)) probe_here();
         if (ImGui::IsMouseReleased(1) && io.MouseDragMaxDistanceSqr[1] < 9) remove_probe(st);
     }
+    // Every press since the last frame, even one already released (view/keys.h).
+    const std::vector<int> presses = take_key_presses();
     if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-            if (st.probe.pinned) remove_probe(st);
-            else glfwSetWindowShouldClose(window, GLFW_TRUE);
+        for (const int key : presses) {
+            if (key == GLFW_KEY_ESCAPE) {
+                if (st.probe.pinned) remove_probe(st);
+                else glfwSetWindowShouldClose(window, GLFW_TRUE);
+            }
+            if (key == GLFW_KEY_P && !io.WantCaptureMouse) probe_here();
+            if (key == GLFW_KEY_R) a.reset_camera = true;
+            if (key == GLFW_KEY_S) a.save = true;
+            if (key == GLFW_KEY_F12) a.screenshot = true;
         }
-        if (ImGui::IsKeyPressed(GLFW_KEY_P, false) && !io.WantCaptureMouse) probe_here();
-        if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) a.reset_camera = true;
-        if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) a.save = true;
-        if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) a.screenshot = true;
     }
     if (!io.WantCaptureMouse && st.dragged_light < 0 && !st.dragging_divider) {
         const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;

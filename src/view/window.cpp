@@ -1,4 +1,5 @@
 #include "view/window.h"
+#include "view/keys.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -64,6 +65,7 @@ ViewWindow create_view_window(uint32_t width, uint32_t height, const std::string
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         w.window = glfwCreateWindow(int(width), int(height), "shadelab view", nullptr, nullptr);
         if (!w.window) throw EnvironmentError("no display: cannot open a window (set DISPLAY or use shadelab render)");
+        watch_key_presses(w.window);  // before the overlay's ImGui backend, which chains to it
         require_format(w.ctx, kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT, "blit from its float render target");
         require_format(w.ctx, kCompositeFormat,
                        VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,
