@@ -40,4 +40,13 @@
 #define SHADELAB_SHAPE_CUBE 2
 #define SHADELAB_SHAPE_PLANE 3
 
+// The histogram of pixel errors (image/metrics.h, error_bin): bin 0 holds the errors of exactly 0,
+// bin 1 those below 2^SHADELAB_ERROR_BIN_LOWEST, then SHADELAB_ERROR_BIN_STEPS bins to an octave for
+// SHADELAB_ERROR_BIN_OCTAVES octaves up to 2, and the last bin the errors of 2 and more.
+#define SHADELAB_ERROR_BIN_LOWEST (-16)
+#define SHADELAB_ERROR_BIN_OCTAVES 17
+#define SHADELAB_ERROR_BIN_STEP_BITS 7
+#define SHADELAB_ERROR_BIN_STEPS (1 << SHADELAB_ERROR_BIN_STEP_BITS)
+#define SHADELAB_ERROR_BINS (3 + SHADELAB_ERROR_BIN_OCTAVES * SHADELAB_ERROR_BIN_STEPS)
+
 #endif

@@ -1,9 +1,11 @@
 // The comparison metrics on synthetic images whose answers are known by hand.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "image/metrics.h"
+#include "shared.h"
 
 namespace shadelab {
 namespace {
@@ -143,6 +145,87 @@ TEST(Metrics, HeatMapColours) {
     EXPECT_EQ(h.at(2, 0), glm::vec4(0.2f, 0.4f, 1.0f, 1));
     a.at(0, 0).r = std::nanf("");  // NaN is off the scale: magenta
     EXPECT_EQ(heat_map(a, ca, b, cb, 0.1).at(0, 0), glm::vec4(1, 0, 1, 1));
+}
+
+TEST(Metrics, APixelsErrorIsTakenInFloat32) {
+    // The difference of the floats, not of their doubles: 0.5f + 2/255 rounds, and that rounding is the error.
+    const glm::vec4 a(0.5f + 2.0f / 255.0f, 0.5f, 0.5f, 1), b(0.5f, 0.5f, 0.5f, 1);
+    EXPECT_EQ(pixel_error(a, b).e, (0.5f + 2.0f / 255.0f) - 0.5f);
+    EXPECT_FALSE(pixel_error(a, b).e > kOver2);
+    // A subnormal input or difference counts as 0, as a device may flush it.
+    const float subnormal = std::numeric_limits<float>::denorm_min() * 1000;
+    EXPECT_EQ(pixel_error(glm::vec4(subnormal, 0, 0, 1), glm::vec4(0, 0, 0, 1)).e, 0);
+    const float smallest = std::numeric_limits<float>::min();
+    EXPECT_EQ(pixel_error(glm::vec4(1.5f * smallest, 0, 0, 1), glm::vec4(smallest, 0, 0, 1)).e, 0);
+    EXPECT_EQ(pixel_error(glm::vec4(1.5f * smallest, 0, 0, 1), glm::vec4(subnormal, 0, 0, 1)).e, 1.5f * smallest);
+    // A difference past FLT_MAX is FLT_MAX, not infinity; a NaN or Inf pixel weighs 1 in each channel.
+    EXPECT_EQ(pixel_error(glm::vec4(3e38f, 0, 0, 1), glm::vec4(-3e38f, 0, 0, 1)).e, std::numeric_limits<float>::max());
+    const PixelError bad = pixel_error(glm::vec4(0, INFINITY, 0, 1), glm::vec4(0.5f));
+    EXPECT_TRUE(bad.nonfinite);
+    EXPECT_EQ(bad.d, glm::vec3(1));
+    EXPECT_EQ(bad.e, 1);
+    // Alpha is no colour.
+    EXPECT_EQ(pixel_error(glm::vec4(0.5f, 0.5f, 0.5f, std::nanf("")), glm::vec4(0.5f)).e, 0);
+}
+
+TEST(Metrics, IntensityIsTheLargestFiniteChannelAtLeast0) {
+    EXPECT_EQ(intensity(glm::vec4(0.25f, 0.75f, 0.5f, 1)), 0.75f);
+    EXPECT_EQ(intensity(glm::vec4(-0.25f, -0.75f, -0.5f, 1)), 0);
+    EXPECT_EQ(intensity(glm::vec4(0.9f, std::nanf(""), 0.5f, 1)), 0);
+    EXPECT_EQ(intensity(glm::vec4(0.9f, 0.2f, INFINITY, 1)), 0);
+}
+
+TEST(Metrics, HighlightCutAtExactlyHalfThePeak) {
+    // 0.45 is exactly half of 0.9f in float; the step below it is not in the highlight.
+    ImageF s = filled(4, 1, 0.0f);
+    s.at(0, 0) = glm::vec4(0.9f);
+    s.at(1, 0) = glm::vec4(0.45f);
+    s.at(2, 0) = glm::vec4(std::nextafter(0.45f, 0.0f));
+    const Highlight h = find_highlight(s, all(4, 1));
+    EXPECT_EQ(h.pixels, 2);
+    EXPECT_NEAR(h.centroid.x, (0.9 * 0.5 + 0.45 * 1.5) / 1.35, 1e-6);
+}
+
+TEST(Metrics, ErrorBinsByHand) {
+    EXPECT_EQ(error_bin(0), 0);
+    EXPECT_EQ(error_bin(1e-6f), 1);
+    EXPECT_EQ(error_bin(std::ldexp(1.0f, -16)), 2);
+    EXPECT_EQ(error_bin(std::ldexp(1.0f, -16) * (1 + 1.0f / 128)), 3);
+    EXPECT_EQ(error_bin(0.5f), 2 + 15 * 128);
+    EXPECT_EQ(error_bin(1.0f), 2 + 16 * 128);
+    EXPECT_EQ(error_bin(std::nextafter(2.0f, 0.0f)), 2 + 17 * 128 - 1);
+    EXPECT_EQ(error_bin(2.0f), SHADELAB_ERROR_BINS - 1);
+    EXPECT_EQ(error_bin(std::numeric_limits<float>::max()), SHADELAB_ERROR_BINS - 1);
+    EXPECT_EQ(error_bin_range(2 + 16 * 128).low, 1.0);
+    EXPECT_EQ(error_bin_range(2 + 16 * 128).high, 1.0 + 1.0 / 128);
+    // Every float error lies in its bin's range.
+    for (float e = 1e-7f; e < 4.0f; e *= 1.0013f) {
+        const BinRange r = error_bin_range(error_bin(e));
+        EXPECT_LE(r.low, e);
+        EXPECT_LT(e, r.high);
+    }
+}
+
+TEST(Metrics, P99FromTheHistogramIsTheMiddleOfItsBin) {
+    // 100 pixels: 98 exact and 2 off by 1. Nearest rank 99 is 1, in the bin [1, 1 + 1/128).
+    ImageF a = filled(10, 10, 0.5f);
+    const ImageF b = a;
+    a.at(0, 0).r = 1.5f;
+    a.at(1, 0).g = -0.5f;
+    const ErrorMetrics exact = compare_images(a, all(10, 10), b, all(10, 10));
+    const ErrorMetrics binned = error_metrics(exact, error_histogram(a, all(10, 10), b, all(10, 10)));
+    EXPECT_EQ(exact.p99_err, 1.0);
+    EXPECT_EQ(binned.p99_err, 1.0 + 0.5 / 128);
+    EXPECT_EQ(binned.rmse, exact.rmse);
+    EXPECT_EQ(binned.over_2, exact.over_2);
+    // One pixel off in 100: the 99th is exact, 0 on both.
+    a.at(1, 0).g = 0.5f;
+    EXPECT_EQ(error_metrics(compare_images(a, all(10, 10), b, all(10, 10)), error_histogram(a, all(10, 10), b, all(10, 10))).p99_err, 0);
+    // Past 2 the last bin has no top: max_err stands for it.
+    a.at(0, 0).r = 9.5f;
+    a.at(1, 0).g = 4.5f;
+    const ErrorMetrics big = compare_images(a, all(10, 10), b, all(10, 10));
+    EXPECT_EQ(error_metrics(big, error_histogram(a, all(10, 10), b, all(10, 10))).p99_err, 9.0);
 }
 
 TEST(Metrics, CoefficientOfVariation) {
