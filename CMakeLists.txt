@@ -37,7 +37,8 @@ shadelab_add_shaders(shadelab_shaders
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID
     phong.vert phong.frag phong.frag:WRITE_ID
     reference.vert reference.frag reference.frag:WRITE_ID
-    edges.vert edges.frag)  # the viewer's wireframe overlay
+    edges.vert edges.frag  # the viewer's wireframe overlay
+    metrics_error.comp metrics_peak.comp metrics_centroid.comp metrics_reduce.comp)  # src/gpu/metrics_pass.h
 
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC
@@ -64,6 +65,7 @@ add_library(shadelab_core STATIC
   src/gpu/scene_gpu.cpp
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp
+  src/gpu/metrics_pass.cpp
   src/render/prepare.cpp
   src/mesh/optimize.cpp
   src/mesh/back_faces.cpp

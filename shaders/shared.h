@@ -40,6 +40,23 @@
 #define SHADELAB_SHAPE_CUBE 2
 #define SHADELAB_SHAPE_PLANE 3
 
+// The metrics pass (shaders/metrics*.comp, src/gpu/metrics_pass.h). Every dispatch but the last is
+// SHADELAB_METRICS_GROUPS workgroups of SHADELAB_METRICS_GROUP invocations whatever the image size,
+// each invocation striding over the pixels, so that each sum is taken in an order fixed by the
+// invocation's index, never by the device's threads; the last is one workgroup.
+#define SHADELAB_METRICS_GROUP 64
+#define SHADELAB_METRICS_GROUPS 64
+#define SHADELAB_METRICS_INVOCATIONS (SHADELAB_METRICS_GROUP * SHADELAB_METRICS_GROUPS)
+// Its descriptor bindings (set 0): the image and its (object + 1, primitive) IDs, the reference and
+// its IDs, the specular-only picture, the heat map it writes, and its two buffers.
+#define SHADELAB_METRICS_IMAGE 0
+#define SHADELAB_METRICS_IMAGE_IDS 1
+#define SHADELAB_METRICS_REFERENCE 2
+#define SHADELAB_METRICS_REFERENCE_IDS 3
+#define SHADELAB_METRICS_SPECULAR 4
+#define SHADELAB_METRICS_HEAT 5
+#define SHADELAB_METRICS_PARTIALS 6
+#define SHADELAB_METRICS_RESULT 7
 // The histogram of pixel errors (image/metrics.h, error_bin): bin 0 holds the errors of exactly 0,
 // bin 1 those below 2^SHADELAB_ERROR_BIN_LOWEST, then SHADELAB_ERROR_BIN_STEPS bins to an octave for
 // SHADELAB_ERROR_BIN_OCTAVES octaves up to 2, and the last bin the errors of 2 and more.

@@ -41,7 +41,7 @@ gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
 add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_detail.cpp test_bench_gpu.cpp
-  test_device_limits.cpp oracle_check.cpp gpu_test_env.cpp)
+  test_device_limits.cpp test_metrics_pass.cpp oracle_check.cpp gpu_test_env.cpp)
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each
 # process creates a Vulkan instance and device with the validation layer (0.2-0.4 s), which was over

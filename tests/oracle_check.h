@@ -23,6 +23,39 @@ inline constexpr double kTolerance = 2.0 / 255.0;
 // lavapipe snaps vertices to 1/256 pixel: a centre this close to an edge may fall either way.
 inline constexpr double kEdgeMarginPx = 1.0 / 64.0;
 
+struct OracleCase {
+    const char* name;
+    const char* json;
+};
+
+// The oracle scenes, each drawn in all four variants by the readback tests (and measured by the
+// metrics pass's). The shininesses are whole numbers, which the shader raises by repeated squaring,
+// except the torus's, which takes GLSL's pow.
+inline constexpr OracleCase kOracleScenes[] = {
+    {"sphere", R"({"camera": {"eye": [0.3, 0.4, 3]}})"},
+    {"cube", R"({"camera": {"eye": [2.5, 2, 3.5]}, "objects": [{"mesh": {"primitive": "cube"}, "rotate": [10, 20, 0],
+        "material": {"shininess": 20}}]})"},
+    {"torus", R"({"camera": {"eye": [0, 2, 3]}, "lights": [{"position": [1, 3, 2]}],
+        "objects": [{"mesh": {"primitive": "torus", "segments": 40, "rings": 20}, "rotate": [20, 0, 0],
+        "material": {"shininess": 37.5}}]})"},
+    {"ellipsoid", R"({"camera": {"eye": [0, 0, 5]}, "objects": [{"mesh": {"primitive": "sphere", "segments": 48, "rings": 24},
+        "scale": [2, 1, 0.5], "rotate": [30, 40, 10], "material": {"shininess": 80}}]})"},
+    {"two_lights", R"({"lights": [{"type": "point", "position": [2, 2, 2], "ambient": [0.05, 0.05, 0.05]},
+        {"type": "directional", "direction": [1, -0.5, -1], "ambient": [0.05, 0, 0], "diffuse": [0.3, 0.4, 0.5], "specular": [0.5, 0.5, 0.5]}],
+        "objects": [{"mesh": {"primitive": "icosphere", "subdivisions": 2}, "material": {"shininess": 33}}]})"},
+    {"shiny256", R"({"objects": [{"mesh": {"primitive": "sphere", "segments": 40, "rings": 20},
+        "material": {"shininess": 256}}]})"},
+    {"mirrored", R"({"camera": {"eye": [1, 1, 3]}, "objects": [{"mesh": {"primitive": "torus"}, "scale": [-1, 1, 1],
+        "rotate": [50, 0, 0]}]})"},
+    {"plane_and_sphere", R"({"camera": {"eye": [0, 2.5, 3.5]}, "lights": [{"position": [0.5, 2, 0.5]}],
+        "objects": [{"mesh": {"primitive": "plane", "subdivisions": 4}, "scale": 2, "translate": [0, -1, 0]},
+                    {"mesh": {"primitive": "sphere"}, "scale": 0.6, "material": {"diffuse": [0.2, 0.4, 1]}}]})"},
+    {"obj_no_normals", R"({"camera": {"eye": [1.5, 1.2, 2.5]}, "objects": [{"mesh": {"file": "icosahedron.obj"}}]})"},
+};
+
+// Names in test output, rather than gtest's byte dump of the struct.
+inline void PrintTo(const OracleCase& c, std::ostream* os) { *os << c.name; }
+
 // A scene from JSON text; relative mesh paths resolve against tests/data.
 Scene scene_from(const std::string& json);
 

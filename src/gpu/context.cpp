@@ -192,6 +192,7 @@ Context create_context(const ContextOptions& options) {
         vkGetPhysicalDeviceFeatures(ctx.physical, &supported);
         ctx.has_primitive_id = supported.geometryShader;
         ctx.has_statistics = supported.pipelineStatisticsQuery;
+        ctx.has_metrics_features = supported.shaderFloat64 && supported.shaderStorageImageExtendedFormats;
 
         VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
         v13.dynamicRendering = VK_TRUE;
@@ -201,6 +202,8 @@ Context create_context(const ContextOptions& options) {
         features.features.geometryShader = supported.geometryShader;
         features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
         features.features.fillModeNonSolid = supported.fillModeNonSolid;
+        features.features.shaderFloat64 = ctx.has_metrics_features;
+        features.features.shaderStorageImageExtendedFormats = ctx.has_metrics_features;
 
         float priority = 1.0f;
         VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -30,6 +30,9 @@ struct Context {
     VkDeviceSize max_allocation = 0;
     bool has_primitive_id = false;  // geometryShader: gl_PrimitiveID in fragment shaders
     bool has_statistics = false;    // pipelineStatisticsQuery
+    // shaderFloat64 and shaderStorageImageExtendedFormats (rg32ui), which the metrics pass needs
+    // (gpu/metrics_pass.h): enabled where the device has both.
+    bool has_metrics_features = false;
 };
 
 // Throws EnvironmentError with one clear line if there is no Vulkan, no suitable device, or no such device.

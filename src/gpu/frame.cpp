@@ -4,10 +4,11 @@
 
 namespace shadelab {
 
-RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format, bool mapped) {
+RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format, bool mapped, bool storage) {
     RenderTarget t;
     t.extent = extent;
-    const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (storage ? VK_IMAGE_USAGE_STORAGE_BIT : 0);
     // Only on a CPU device (lavapipe), whose images are all linear in host memory anyway, so that the
     // frame costs the same. A GPU would render into a linear image more slowly, and into host memory
     // across its bus: there the frame is copied out instead, once, when it is read.
@@ -33,6 +34,12 @@ void destroy_target(const Context& ctx, RenderTarget& t) {
     destroy_image(ctx, t.depth);
     t = RenderTarget{};
 }
+
+VkImageLayout frame_layout(const RenderTarget& t) { return t.mapped() ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL; }
+VkPipelineStageFlags2 frame_next_stage(const RenderTarget& t) {
+    return t.mapped() ? VK_PIPELINE_STAGE_2_HOST_BIT : VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+}
+VkAccessFlags2 frame_next_access(const RenderTarget& t) { return t.mapped() ? VK_ACCESS_2_HOST_READ_BIT : VK_ACCESS_2_TRANSFER_READ_BIT; }
 
 FrameQueries create_queries(const Context& ctx) {
     FrameQueries q;
@@ -162,9 +169,9 @@ void record_frame(VkCommandBuffer cmd, const RenderTarget& target, const GpuScen
     vkCmdEndRendering(cmd);
     if (queries) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, queries->timestamps, 1);
 
-    const VkImageLayout final_layout = target.mapped() ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    const VkPipelineStageFlags2 next_stage = target.mapped() ? VK_PIPELINE_STAGE_2_HOST_BIT : VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    const VkAccessFlags2 next_access = target.mapped() ? VK_ACCESS_2_HOST_READ_BIT : VK_ACCESS_2_TRANSFER_READ_BIT;
+    const VkImageLayout final_layout = frame_layout(target);
+    const VkPipelineStageFlags2 next_stage = frame_next_stage(target);
+    const VkAccessFlags2 next_access = frame_next_access(target);
     transition_image(cmd, target.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, final_layout,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, next_stage, next_access);
     if (with_ids)

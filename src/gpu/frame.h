@@ -21,10 +21,17 @@ struct RenderTarget {
 };
 
 // `mapped` asks for a mapped target, which it is on a CPU device that can render into linear images of
-// its formats (can_map_image), and otherwise not.
+// its formats (can_map_image), and otherwise not. `storage` makes the colour and ID images storage
+// images too, which the metrics pass (gpu/metrics_pass.h) reads where they lie.
 RenderTarget create_target(const Context& ctx, VkExtent2D extent, bool with_ids, VkFormat color_format = kColorFormat,
-                           bool mapped = false);
+                           bool mapped = false, bool storage = false);
 void destroy_target(const Context& ctx, RenderTarget& target);
+
+// The layout record_frame leaves the colour and ID images in, and the stage and access it makes their
+// writes visible to: TRANSFER_SRC_OPTIMAL for a copy or a blit, or GENERAL for the host in a mapped target.
+VkImageLayout frame_layout(const RenderTarget& target);
+VkPipelineStageFlags2 frame_next_stage(const RenderTarget& target);
+VkAccessFlags2 frame_next_access(const RenderTarget& target);
 
 // Two timestamps and one pipeline-statistics query (vertex and fragment shader invocations) per frame.
 struct FrameQueries {

@@ -31,7 +31,7 @@ VkDeviceSize color_texel(const RenderOptions& o) { return o.color_format == kCol
 // The target at the options' size and, where it is not mapped, the buffers it is copied back into.
 void create_target_and_readback(Renderer& r) {
     const RenderOptions& o = r.options;
-    r.target = create_target(*r.ctx, {o.width, o.height}, o.write_ids, o.color_format, o.mapped_target);
+    r.target = create_target(*r.ctx, {o.width, o.height}, o.write_ids, o.color_format, o.mapped_target, o.metrics_input);
     if (r.target.mapped()) return;
     const VkDeviceSize pixels = VkDeviceSize(o.width) * o.height;
     r.color_readback = create_buffer(*r.ctx, pixels * color_texel(o), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -255,6 +255,12 @@ Readback read_back(Renderer& r) {
         }
     }
     return out;
+}
+
+RenderTarget take_target(Renderer& r) {
+    RenderTarget t = r.target;
+    r.target = RenderTarget{};
+    return t;
 }
 
 double median(std::vector<double> v) {

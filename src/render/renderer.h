@@ -31,6 +31,9 @@ struct RenderOptions {
     // cannot, it copies as before. Off for what never reads the target back: `bench`, compare's timed
     // frames, and the viewer, which blits it to the window. The picture is the same.
     bool mapped_target = true;
+    // The colour and ID images also storage images, for the metrics pass (gpu/metrics_pass.h) to read
+    // where they lie: compare's and the viewer's heat map's frames. The picture is the same.
+    bool metrics_input = false;
     std::vector<uint32_t> vert_spirv;  // run-time compiled replacements for the variant's shaders
     std::vector<uint32_t> frag_spirv;  // (gpu/glsl_compiler.h); empty keeps the embedded ones
 };
@@ -97,6 +100,11 @@ Readback read_back(Renderer& renderer);
 // resize or destroy_renderer. Only for the float target (`render` writes its PNG from it, so that a
 // 512x512 frame costs 1 MiB of fresh memory, the PNG's bytes, not 4 more for a float copy).
 FloatRows color_rows(Renderer& renderer);
+
+// Takes the target out of the renderer, which then has none (until resize_renderer): the last frame
+// stays on the device, for the metrics pass to read, after destroy_renderer, until destroy_target.
+// Only while no frame is in flight.
+RenderTarget take_target(Renderer& renderer);
 
 double median(std::vector<double> values);
 

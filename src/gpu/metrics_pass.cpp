@@ -1,0 +1,315 @@
+#include "gpu/metrics_pass.h"
+
+#include <array>
+#include <bit>
+#include <cstring>
+#include <string>
+
+#include "gpu/shaders.h"
+#include "shared.h"
+#include "util/error.h"
+
+namespace shadelab {
+namespace {
+
+// The push constants of shaders/metrics.glsl.
+struct Settings {
+    uint32_t width, height;
+    float over_2, over_8;
+    float heat_scale;
+};
+
+constexpr VkFormat kHeatFormat = VK_FORMAT_R8G8B8A8_UNORM;
+constexpr VkDeviceSize kResultBytes = sizeof(MetricSums) + SHADELAB_ERROR_BINS * sizeof(uint32_t);
+
+bool can_store(const Context& ctx, VkFormat format) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(ctx.physical, format, &props);
+    return props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT;
+}
+
+VkPipeline compute_pipeline(const Context& ctx, VkPipelineLayout layout, const char* name) {
+    const std::span<const uint32_t> words = find_spirv(name);
+    if (words.empty()) throw EnvironmentError(std::string("internal: no embedded shader ") + name);
+    VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    module_info.codeSize = words.size_bytes();
+    module_info.pCode = words.data();
+    VkShaderModule module;
+    VK_CHECK(vkCreateShaderModule(ctx.device, &module_info, nullptr, &module));
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", nullptr};
+    info.layout = layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(ctx.device, module, nullptr);
+    VK_CHECK(r);
+    return pipeline;
+}
+
+void create_layouts(const Context& ctx, MetricsPass& p) {
+    std::array<VkDescriptorSetLayoutBinding, 8> bindings{};
+    for (uint32_t b = 0; b < bindings.size(); ++b) {
+        const bool buffer = b == SHADELAB_METRICS_PARTIALS || b == SHADELAB_METRICS_RESULT;
+        bindings[b] = {b, buffer ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT,
+                       nullptr};
+    }
+    VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    set_info.bindingCount = uint32_t(bindings.size());
+    set_info.pBindings = bindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &p.set_layout));
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(Settings)};
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = 1;
+    info.pSetLayouts = &p.set_layout;
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &push;
+    VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &p.layout));
+
+    const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 6}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}};
+    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool.maxSets = 1;
+    pool.poolSizeCount = uint32_t(sizes.size());
+    pool.pPoolSizes = sizes.data();
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &p.pool));
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = p.pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &p.set_layout;
+    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &p.set));
+}
+
+// The job's images and buffers into the set; a binding the job has no image for keeps what it held,
+// which no pipeline this job dispatches reads.
+void write_set(const Context& ctx, const MetricsPass& p, const MetricsJob& job) {
+    std::array<VkDescriptorImageInfo, 6> images{};
+    std::array<VkWriteDescriptorSet, 8> writes{};
+    uint32_t count = 0;
+    const auto image = [&](uint32_t binding, const Image& img) {
+        images[binding] = {VK_NULL_HANDLE, img.view, VK_IMAGE_LAYOUT_GENERAL};
+        writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, binding, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                           &images[binding], nullptr, nullptr};
+    };
+    image(SHADELAB_METRICS_IMAGE, job.image->color);
+    image(SHADELAB_METRICS_IMAGE_IDS, job.image->ids);
+    if (job.reference) {
+        image(SHADELAB_METRICS_REFERENCE, job.reference->color);
+        image(SHADELAB_METRICS_REFERENCE_IDS, job.reference->ids);
+    }
+    if (job.specular) image(SHADELAB_METRICS_SPECULAR, job.specular->color);
+    image(SHADELAB_METRICS_HEAT, p.heat);
+    const VkDescriptorBufferInfo partials{p.partials.buffer, 0, VK_WHOLE_SIZE}, result{p.result.buffer, 0, VK_WHOLE_SIZE};
+    writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_PARTIALS, 0, 1,
+                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &partials, nullptr};
+    writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_RESULT, 0, 1,
+                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &result, nullptr};
+    vkUpdateDescriptorSets(ctx.device, count, writes.data(), 0, nullptr);
+}
+
+void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                    VkAccessFlags2 dst_access) {
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, src_stage, src_access, dst_stage, dst_access};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+// The frames' colour and ID images the job reads, each once, with the target it belongs to.
+struct Input {
+    VkImage image;
+    const RenderTarget* target;
+};
+std::vector<Input> inputs_of(const MetricsJob& job) {
+    std::vector<Input> out;
+    const auto add = [&](const Image& img, const RenderTarget* t) {
+        for (const Input& i : out)
+            if (i.image == img.image) return;
+        out.push_back({img.image, t});
+    };
+    add(job.image->color, job.image);
+    add(job.image->ids, job.image);
+    if (job.reference) {
+        add(job.reference->color, job.reference);
+        add(job.reference->ids, job.reference);
+    }
+    if (job.specular) add(job.specular->color, job.specular);
+    return out;
+}
+
+VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stage,
+                                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = src_stage;
+    b.srcAccessMask = src_access;
+    b.dstStageMask = dst_stage;
+    b.dstAccessMask = dst_access;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    return b;
+}
+
+void barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& images, const VkMemoryBarrier2& memory) {
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &memory;
+    dep.imageMemoryBarrierCount = uint32_t(images.size());
+    dep.pImageMemoryBarriers = images.data();
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+} // namespace
+
+bool metrics_pass_supported(const Context& ctx) {
+    return ctx.has_metrics_features && can_store(ctx, kColorFormat) && can_store(ctx, kIdFormat) && can_store(ctx, kHeatFormat);
+}
+
+MetricsPass create_metrics_pass(const Context& ctx, VkExtent2D extent) {
+    if (!metrics_pass_supported(ctx))
+        throw EnvironmentError("this Vulkan device cannot run the metrics pass (it needs shaderFloat64 and storage images of "
+                               "R32G32_UINT): use --metrics cpu");
+    MetricsPass p;
+    p.extent = extent;
+    try {
+        create_layouts(ctx, p);
+        p.error = compute_pipeline(ctx, p.layout, "metrics_error.comp");
+        p.peak = compute_pipeline(ctx, p.layout, "metrics_peak.comp");
+        p.centroid = compute_pipeline(ctx, p.layout, "metrics_centroid.comp");
+        p.reduce = compute_pipeline(ctx, p.layout, "metrics_reduce.comp");
+        p.partials = create_buffer(ctx, SHADELAB_METRICS_INVOCATIONS * sizeof(MetricSums),
+                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        p.result = create_buffer(ctx, kResultBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        p.heat = create_image(ctx, extent, kHeatFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        p.heat_readback = create_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    } catch (...) {
+        destroy_metrics_pass(ctx, p);
+        throw;
+    }
+    return p;
+}
+
+void destroy_metrics_pass(const Context& ctx, MetricsPass& p) {
+    if (!ctx.device) return;
+    for (VkPipeline pipeline : {p.error, p.peak, p.centroid, p.reduce})
+        if (pipeline) vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    if (p.pool) vkDestroyDescriptorPool(ctx.device, p.pool, nullptr);  // and its set
+    if (p.layout) vkDestroyPipelineLayout(ctx.device, p.layout, nullptr);
+    if (p.set_layout) vkDestroyDescriptorSetLayout(ctx.device, p.set_layout, nullptr);
+    destroy_buffer(ctx, p.partials);
+    destroy_buffer(ctx, p.result);
+    destroy_buffer(ctx, p.heat_readback);
+    destroy_image(ctx, p.heat);
+    p = MetricsPass{};
+}
+
+void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, const MetricsJob& job) {
+    if (!job.image || !job.image->ids.image || (job.reference && !job.reference->ids.image))
+        throw EnvironmentError("internal: the metrics pass needs frames with IDs");
+    for (const RenderTarget* t : {job.image, job.reference, job.specular})
+        if (t && (t->extent.width != p.extent.width || t->extent.height != p.extent.height))
+            throw EnvironmentError("internal: a frame of another size than the metrics pass's");
+    write_set(ctx, p, job);
+    // The counters start at 0 (the histogram and the peak are atomics), and so do the partials of the
+    // dispatches this job leaves out, which the reduction adds all the same.
+    vkCmdFillBuffer(cmd, p.result.buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
+
+    // The frames' attachment writes, wherever they were recorded, before the shaders' reads; the
+    // layout transitions chain to whatever barrier record_frame ended with (hence all commands).
+    const std::vector<Input> inputs = inputs_of(job);
+    std::vector<VkImageMemoryBarrier2> to_read, to_return;
+    for (const Input& in : inputs) {
+        to_read.push_back(image_barrier(in.image, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
+        to_return.push_back(image_barrier(in.image, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                          0, frame_next_stage(*in.target), frame_next_access(*in.target)));
+    }
+    // The heat map's old contents go: every pixel is written again.
+    to_read.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
+    to_return.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                      VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));
+    constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    barriers(cmd, to_read,
+             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kReadWrite});
+
+    const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(job.full_scale)};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
+    vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
+    const auto dispatch = [&](VkPipeline pipeline, uint32_t groups) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        vkCmdDispatch(cmd, groups, 1, 1);
+    };
+    // The error and the peak write apart (partials' error fields and the histogram; total.peak).
+    if (job.reference) dispatch(p.error, SHADELAB_METRICS_GROUPS);
+    if (job.specular) {
+        dispatch(p.peak, SHADELAB_METRICS_GROUPS);
+        memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kReadWrite);
+        dispatch(p.centroid, SHADELAB_METRICS_GROUPS);
+    }
+    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   kReadWrite);
+    dispatch(p.reduce, 1);
+
+    // The results to the host, the frames back as they were, the heat map to a copy or a blit.
+    barriers(cmd, to_return,
+             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
+    if (job.copy_heat) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {p.extent.width, p.extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, p.heat.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, p.heat_readback.buffer, 1, &region);
+        transfer_to_host_barrier(cmd);
+    }
+}
+
+MetricSums read_metric_sums(const MetricsPass& p) {
+    MetricSums s;
+    std::memcpy(&s, p.result.mapped, sizeof(s));
+    return s;
+}
+
+std::vector<uint32_t> read_error_histogram(const MetricsPass& p) {
+    std::vector<uint32_t> bins(SHADELAB_ERROR_BINS);
+    std::memcpy(bins.data(), static_cast<const char*>(p.result.mapped) + sizeof(MetricSums), bins.size() * sizeof(uint32_t));
+    return bins;
+}
+
+MetricsResults read_metrics(const MetricsPass& p) {
+    const MetricSums s = read_metric_sums(p);
+    MetricsResults out;
+    ErrorMetrics& e = out.error;
+    e.compared = s.compared;
+    e.coverage_mismatch = s.mismatched;
+    e.nonfinite = s.nonfinite;
+    e.sum_sq = glm::dvec3(s.squares);
+    e.over_2_pixels = s.over_2;
+    e.over_8_pixels = s.over_8;
+    e.max_err = std::bit_cast<float>(s.largest);
+    e = error_metrics(e, read_error_histogram(p));
+    Highlight& h = out.highlight;
+    h.peak = std::bit_cast<float>(s.peak);
+    h.pixels = s.highlight_pixels;
+    if (h.pixels > 0) h.centroid = glm::dvec2(s.highlight.y, s.highlight.z) / s.highlight.x;
+    return out;
+}
+
+std::vector<uint8_t> read_heat_map(const MetricsPass& p) {
+    const auto* first = static_cast<const uint8_t*>(p.heat_readback.mapped);
+    return std::vector<uint8_t>(first, first + p.heat_readback.size);
+}
+
+MetricsResults run_metrics(const Context& ctx, MetricsPass& p, const MetricsJob& job) {
+    immediate_submit(ctx, [&](VkCommandBuffer cmd) { record_metrics(ctx, cmd, p, job); });
+    return read_metrics(p);
+}
+
+} // namespace shadelab
