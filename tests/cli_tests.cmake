@@ -56,6 +56,8 @@ cli_test(compare_bad_detail 2 "--details 2: expected shares of the authored tria
          compare --details 1,2 --out ${OUT}/compare-bad)
 cli_test(compare_bad_detail_fraction 2 "--details 1/0: expected shares" compare --details 1/0 --out ${OUT}/compare-bad)
 cli_test(compare_detail_twice 2 "--details 0.25: named twice" compare --details 1/4,0.25 --out ${OUT}/compare-bad)
+cli_test(compare_bad_metrics 2 "--metrics fpga: expected gpu or cpu" compare --metrics fpga --out ${OUT}/compare-bad)
+cli_test(compare_merge_metrics 2 "--merge joins the shards' results as they are" compare --merge ${OUT}/compare-bad --metrics cpu --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)

@@ -21,6 +21,12 @@ rows=$(($(wc -l <"$out/full/results.csv") - 1))
 head -1 "$out/full/results.csv" | grep -q "^scene,shading,tessellation,detail,geometric_error_px,triangles,wall_ms,gpu_ms,vertex_invocations,fragment_invocations,rmse,psnr,max_err,p99_err,over_2,over_8,peak_err,centroid_px,coverage_mismatch" || fail "CSV columns"
 grep -q "^highlight,gouraud,8,,,48," "$out/full/results.csv" || fail "a primitive's row has a detail: $(grep gouraud,8 "$out/full/results.csv")"
 grep -q '"recommendation"' "$out/full/results.json" || fail "no recommendation in the JSON"
+grep -q '"metrics": "gpu"' "$out/full/results.json" || fail "the metrics pass did not measure the sweep"
+# The CPU's metrics, the pass's oracle, still run the whole sweep, and agree on its counts.
+"$shadelab" compare "$scene" $common --target-error 0.05 --metrics cpu --no-charts --out "$out/cpu" >"$out.log" 2>&1 || { cat "$out.log"; fail "cpu sweep exited $?"; }
+grep -q '"metrics": "cpu"' "$out/cpu/results.json" || fail "--metrics cpu did not measure on the CPU"
+[ "$(cut -d, -f1-3,19,20,24 "$out/full/results.csv")" = "$(cut -d, -f1-3,19,20,24 "$out/cpu/results.csv")" ] ||
+  fail "the GPU's and the CPU's coverage counts differ: $(cut -d, -f1-3,19,20,24 "$out/full/results.csv" "$out/cpu/results.csv")"
 ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 # Shards: 0/2 and 1/2 together hold every row, and --merge joins them.
 "$shadelab" compare "$scene" $common --shard 0/2 --out "$out/s0" --no-charts >/dev/null || fail "shard 0"

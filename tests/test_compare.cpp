@@ -1,14 +1,18 @@
 // `shadelab compare` on the GPU: the figures its story rests on, measured and asserted with a margin.
+#include <cmath>
 #include <cstdio>
+#include <map>
 
 #include <gtest/gtest.h>
 
 #include "compare/results.h"
 #include "compare/sweep.h"
+#include "gpu/metrics_pass.h"
 #include "gpu_test_env.h"
 #include "render/auto_tessellation.h"
 #include "util/error.h"
 #include "util/files.h"
+#include "util/scope.h"
 
 namespace shadelab {
 namespace {
@@ -209,6 +213,75 @@ TEST_F(CompareTest, MeshFromAFileIsSweptOnItsLevelOfDetailAgainstTheMeshAsAuthor
             previous_px = row.geometric_error_px;
         }
     }
+}
+
+// The metrics pass against the CPU, its oracle, on compare's default sweep trimmed to two levels: every
+// built-in scene and variant, at tessellations 8 and 64 (meshes from files at details 1/4 and 1, where
+// Phong is its own reference, error 0), and the light arc. Counts equal exactly, sums to 1e-6, p99 in
+// the same histogram bin, the highlight within 1e-6 and 0.01 px, the saved heat map within one step of
+// 255 (the device's rounding to 8 bits).
+TEST_F(CompareTest, TheMetricsPassMatchesTheCpuOnTheDefaultSweep) {
+    const SweepSettings cpu = settings();
+    SweepSettings gpu = settings();
+    MetricsPass pass = create_metrics_pass(test::gpu(), {gpu.width, gpu.height});
+    const AtScopeEnd destroy{[&] { destroy_metrics_pass(test::gpu(), pass); }};
+    gpu.metrics = &pass;
+    size_t rows = 0;
+    for (const SweepScene& scene : builtin_scenes(test::output_dir() + "/compare-scenes")) {
+        std::map<Shading, std::pair<Reference, Reference>> references;  // by the reference's model: on the CPU, on the GPU
+        for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::BlinnPhong}) {
+            const Shading model = s == Shading::BlinnPhong ? s : Shading::Phong;
+            if (!references.count(model))
+                references[model] = {make_reference(test::gpu(), scene, variant(s), cpu), make_reference(test::gpu(), scene, variant(s), gpu)};
+            const auto& [ref_cpu, ref_gpu] = references[model];
+            EXPECT_NEAR(ref_gpu.shot.highlight.peak, ref_cpu.shot.highlight.peak, 1e-6) << scene.name;
+            EXPECT_LT(glm::length(ref_gpu.shot.highlight.centroid - ref_cpu.shot.highlight.centroid), 0.01) << scene.name;
+            for (const Level& level : sweep_levels(scene, {8, 64}, {0.25, 1.0})) {
+                const std::string name = scene.name + " " + to_string(s) + " " + level_text(scene, level);
+                SCOPED_TRACE(name);
+                Shot shot_cpu, shot_gpu;
+                const Row c = measure(test::gpu(), scene, variant(s), level, ref_cpu, cpu, shot_cpu);
+                const Row g = measure(test::gpu(), scene, variant(s), level, ref_gpu, gpu, shot_gpu);
+                EXPECT_EQ(g.error.compared, c.error.compared);
+                EXPECT_EQ(g.error.coverage_mismatch, c.error.coverage_mismatch);
+                EXPECT_EQ(g.error.nonfinite, c.error.nonfinite);
+                EXPECT_EQ(g.error.over_2_pixels, c.error.over_2_pixels);
+                EXPECT_EQ(g.error.over_8_pixels, c.error.over_8_pixels);
+                EXPECT_EQ(g.error.max_err, c.error.max_err);
+                for (int k = 0; k < 3; ++k) EXPECT_NEAR(g.error.sum_sq[k], c.error.sum_sq[k], 1e-6 * c.error.sum_sq[k]);
+                EXPECT_NEAR(g.error.rmse, c.error.rmse, 1e-6 * c.error.rmse);
+                EXPECT_EQ(error_bin(float(g.error.p99_err)), error_bin(float(c.error.p99_err)))
+                    << "p99 " << g.error.p99_err << " against " << c.error.p99_err;
+                EXPECT_NEAR(g.peak_err, c.peak_err, 1e-6);
+                EXPECT_NEAR(g.centroid_px, c.centroid_px, 0.01);
+                EXPECT_NEAR(shot_gpu.highlight.peak, shot_cpu.highlight.peak, 1e-6);
+                EXPECT_EQ(shot_gpu.highlight.pixels, shot_cpu.highlight.pixels);
+                EXPECT_LT(glm::length(shot_gpu.highlight.centroid - shot_cpu.highlight.centroid), 0.01);
+                EXPECT_EQ(shot_gpu.color.pixels, shot_cpu.color.pixels);
+                ASSERT_EQ(shot_gpu.heat.size(), shot_cpu.heat.size());
+                size_t off = 0;
+                for (size_t i = 0; i < shot_gpu.heat.size(); ++i) off += std::abs(int(shot_gpu.heat[i]) - int(shot_cpu.heat[i])) > 1;
+                EXPECT_EQ(off, 0u);
+                ++rows;
+            }
+        }
+    }
+    EXPECT_EQ(rows, 7u * 4 * 2);
+    // The light arc, each step's highlight.
+    const std::vector<Variant> variants = {variant(Shading::Gouraud), variant(Shading::Phong)};
+    const auto arc_cpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 12, 120.0, cpu);
+    const auto arc_gpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 12, 120.0, gpu);
+    ASSERT_EQ(arc_gpu.size(), arc_cpu.size());
+    for (size_t i = 0; i < arc_cpu.size(); ++i)
+        for (size_t k = 0; k < arc_cpu[i].peak.size(); ++k) {
+            EXPECT_NEAR(arc_gpu[i].peak[k], arc_cpu[i].peak[k], 1e-6) << arc_cpu[i].shading << " step " << k;
+            if (std::isnan(arc_cpu[i].centroid_x[k])) {
+                EXPECT_TRUE(std::isnan(arc_gpu[i].centroid_x[k]));
+                continue;
+            }
+            EXPECT_LT(std::hypot(arc_gpu[i].centroid_x[k] - arc_cpu[i].centroid_x[k], arc_gpu[i].centroid_y[k] - arc_cpu[i].centroid_y[k]), 0.01)
+                << arc_cpu[i].shading << " step " << k;
+        }
 }
 
 } // namespace

@@ -12,6 +12,7 @@
 #include "app/render_command.h"
 #include "app/tool_script.h"
 #include "compare/results.h"
+#include "gpu/metrics_pass.h"
 #include "mesh/lod.h"
 #include "gpu/glsl_compiler.h"
 #include "util/error.h"
@@ -35,6 +36,8 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--variant", a.variants, "A user GLSL fragment shader to add to the sweep (repeatable)");
     cmd->add_option("--shard", a.shard, "i/n: run every n-th configuration, starting at i (0-based)");
     cmd->add_option("--merge", a.merge, "Join the results of these shard folders into --out")->expected(1, -1);
+    cmd->add_option("--metrics", a.metrics, "Where the errors, heat maps and highlights are computed: gpu (a compute pass) or cpu")
+        ->capture_default_str();
     cmd->add_flag("--quiet", a.quiet, "No progress bar");
     cmd->add_flag("--no-charts", a.no_charts, "Skip the charts and the HTML report");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
@@ -230,9 +233,9 @@ int run_merge(const CompareArgs& a) {
     const CompareArgs defaults;
     if (!a.scenes.empty() || !a.shard.empty() || !a.variants.empty() || a.shading != defaults.shading ||
         a.tessellations != defaults.tessellations || a.details != defaults.details || a.size != defaults.size || a.frames != defaults.frames ||
-        a.sweep_light != defaults.sweep_light || !a.device.empty())
+        a.sweep_light != defaults.sweep_light || !a.device.empty() || a.metrics != defaults.metrics)
         throw InputError("--merge joins the shards' results as they are: scenes, --shard, --shading, --variant, --tessellations, "
-                         "--details, --size, --frames, --sweep-light and --device belong to the runs that made them");
+                         "--details, --size, --frames, --sweep-light, --metrics and --device belong to the runs that made them");
     const std::filesystem::path out(a.out);
     make_folder(out / "images");
     std::vector<Row> rows;
@@ -325,6 +328,7 @@ int run_compare(const CompareArgs& a) {
     // Checked here rather than by CLI::PositiveNumber, whose message prints the range up to DBL_MAX.
     if (!(a.target_error > 0) || !std::isfinite(a.target_error))
         throw InputError("--target-error: must be a positive, finite RMSE such as 0.01");
+    if (a.metrics != "gpu" && a.metrics != "cpu") throw InputError("--metrics " + a.metrics + ": expected gpu or cpu");
     if (!a.merge.empty()) return run_merge(a);
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
@@ -379,11 +383,20 @@ int run_compare(const CompareArgs& a) {
     const char* validation = std::getenv("SHADELAB_VALIDATION");
     std::vector<Row> rows;
     nlohmann::json row_docs = nlohmann::json::array(), stability_doc = nlohmann::json::array(), references = nlohmann::json::object();
-    std::string device;
+    std::string device, metrics;
     {
         Context ctx = create_context({a.device, validation && std::string(validation) != "0" && *validation, {}, {}});
         const AtScopeEnd close{[&] { destroy_context(ctx); }};
         device = ctx.properties.deviceName;
+        MetricsPass pass;
+        const AtScopeEnd destroy_pass{[&] { destroy_metrics_pass(ctx, pass); }};
+        if (a.metrics == "gpu" && !metrics_pass_supported(ctx))
+            std::fprintf(stderr, "shadelab: %s cannot run the metrics pass (it needs shaderFloat64 and storage images of R32G32_UINT): "
+                                 "the metrics are computed on the CPU\n", device.c_str());
+        else if (a.metrics == "gpu")
+            pass = create_metrics_pass(ctx, {settings.width, settings.height});
+        settings.metrics = pass.layout ? &pass : nullptr;
+        metrics = settings.metrics ? "gpu" : "cpu";
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
         const size_t total = mine.size() + (stability ? 1 : 0);
         size_t done = 0;
@@ -404,8 +417,7 @@ int run_compare(const CompareArgs& a) {
             Row row = measure(ctx, scene, variant, c.level, it->second, settings, shot);
             const std::string stem = variant.name + "-" + level_stem(scene, c.level);
             write_png(out / image_name(scene.name, stem), shot.color, Encoding::Linear);
-            write_png(out / image_name(scene.name, stem + "-heat"),
-                      heat_map(shot.color, shot.coverage, it->second.shot.color, it->second.shot.coverage), Encoding::Linear);
+            write_png(out / image_name(scene.name, stem + "-heat"), shot.heat, shot.color.width, shot.color.height);
             nlohmann::json j = row_json(row);
             j["image"] = image_name(scene.name, stem);
             j["heat_image"] = image_name(scene.name, stem + "-heat");
@@ -439,6 +451,7 @@ int run_compare(const CompareArgs& a) {
                           {"width", settings.width},
                           {"height", settings.height},
                           {"frames", settings.frames},
+                          {"metrics", metrics},
                           {"tessellations", levels},
                           {"details", details},
                           {"scenes", scene_names},

@@ -22,6 +22,7 @@ struct CompareArgs {
     std::vector<std::string> variants;  // user fragment shaders
     std::string shard;                // "i/n"
     std::vector<std::string> merge;   // shard folders to join
+    std::string metrics = "gpu";      // "gpu": the metrics pass; "cpu": after a readback
     bool quiet = false;
     bool no_charts = false;
     std::string device;

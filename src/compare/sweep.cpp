@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compare/reference.h"
+#include "gpu/metrics_pass.h"
 #include "util/error.h"
 #include "util/scope.h"
 
@@ -21,25 +22,64 @@ RenderOptions options_for(const Variant& v, const SweepSettings& s, bool ids, ui
     return o;
 }
 
-// The colour with coverage (from the ID attachment) and the specular-only picture of the same view.
-Shot shoot(Context& ctx, const PreparedScene& scene, const RenderOptions& colour, const RenderOptions& specular) {
+Coverage coverage_of(const Readback& back) {
+    Coverage coverage(back.ids.size());
+    for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
+    return coverage;
+}
+
+// The last frame's colour, without the IDs read_back would copy and translate too.
+ImageF color_of(Renderer& r) {
+    const FloatRows rows = color_rows(r);
+    ImageF out(rows.width, rows.height);
+    for (int y = 0; y < rows.height; ++y) std::copy(rows.row(y), rows.row(y) + rows.width, &out.at(0, y));
+    return out;
+}
+
+// A frame kept on the device after its renderer is gone, until the last holder lets it go.
+std::shared_ptr<const RenderTarget> keep_frame(Context& ctx, Renderer& r) {
+    return std::shared_ptr<const RenderTarget>(new RenderTarget(take_target(r)), [&ctx](const RenderTarget* t) {
+        RenderTarget owned = *t;
+        destroy_target(ctx, owned);
+        delete t;
+    });
+}
+
+// The colour with coverage (from the ID attachment) and the specular-only picture of the same view;
+// with a reference, the colour's error against it and the heat map. On the device where the sweep has
+// the metrics pass (the frames read back for the colour alone), else on the CPU. `keep` receives the
+// colour's frame, for a reference's later measurements on the device.
+Shot shoot(Context& ctx, const PreparedScene& scene, RenderOptions colour, RenderOptions specular, const SweepSettings& s,
+           const Reference* reference, std::shared_ptr<const RenderTarget>* keep = nullptr) {
+    colour.metrics_input = specular.metrics_input = s.metrics != nullptr;
+    Renderer c = create_renderer(ctx, scene, colour);
+    const AtScopeEnd destroy_colour{[&] { destroy_renderer(c); }};
+    render_frames(c, 1);
+    Renderer sp = create_renderer(ctx, scene, specular);
+    const AtScopeEnd destroy_specular{[&] { destroy_renderer(sp); }};
+    render_frames(sp, 1);
     Shot shot;
-    {
-        Renderer r = create_renderer(ctx, scene, colour);
-        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
-        render_frames(r, 1);
-        Readback back = read_back(r);
-        shot.color = std::move(back.color);
-        shot.coverage.resize(back.ids.size());
-        for (size_t i = 0; i < back.ids.size(); ++i) shot.coverage[i] = back.ids[i].x != 0;
+    if (s.metrics) {
+        const MetricsJob job{&c.target, reference ? reference->frame.get() : nullptr, &sp.target, 0.1, reference != nullptr};
+        const MetricsResults m = run_metrics(ctx, *s.metrics, job);
+        shot.color = color_of(c);
+        shot.highlight = m.highlight;
+        if (reference) {
+            shot.error = m.error;
+            shot.heat = read_heat_map(*s.metrics);
+        }
+        if (keep) *keep = keep_frame(ctx, c);
+        return shot;
     }
-    {
-        Renderer r = create_renderer(ctx, scene, specular);
-        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
-        render_frames(r, 1);
-        shot.specular = read_back(r).color;
+    const Readback back = read_back(c);
+    shot.color = back.color;
+    shot.coverage = coverage_of(back);
+    shot.highlight = find_highlight(read_back(sp).color, shot.coverage);
+    if (reference) {
+        const Shot& ref = reference->shot;
+        shot.error = compare_images(shot.color, shot.coverage, ref.color, ref.coverage);
+        shot.heat = encode_rgba8(heat_map(shot.color, shot.coverage, ref.color, ref.coverage), Encoding::Linear);
     }
-    shot.highlight = find_highlight(shot.specular, shot.coverage);
     return shot;
 }
 
@@ -113,7 +153,7 @@ ReferenceDraw reference_draw(const SweepScene& scene, const Variant& model, cons
 Reference reference_of(Context& ctx, const SweepScene& scene, const Variant& model, const SweepSettings& s) {
     const ReferenceDraw draw = reference_draw(scene, model, s);
     Reference ref;
-    ref.shot = shoot(ctx, draw.scene, draw.ids, draw.specular);
+    ref.shot = shoot(ctx, draw.scene, draw.ids, draw.specular, s, nullptr, &ref.frame);
     ref.kind = draw.kind;
     return ref;
 }
@@ -156,8 +196,9 @@ Row measure_one(Context& ctx, const SweepScene& scene, const Variant& variant, c
     row.vertex_invocations = times.vertex_invocations;
     row.fragment_invocations = times.fragment_invocations;
 
-    shot = shoot(ctx, prepared, options_for(variant, s, true, SHADELAB_TERM_ALL), options_for(variant, s, false, SHADELAB_TERM_SPECULAR));
-    row.error = compare_images(shot.color, shot.coverage, reference.shot.color, reference.shot.coverage);
+    shot = shoot(ctx, prepared, options_for(variant, s, true, SHADELAB_TERM_ALL), options_for(variant, s, false, SHADELAB_TERM_SPECULAR), s,
+                 &reference);
+    row.error = shot.error;
     row.peak_err = peak_error(shot.highlight, reference.shot.highlight);
     row.centroid_px = centroid_distance(shot.highlight, reference.shot.highlight);
     return row;
@@ -179,18 +220,15 @@ Row measure(Context& ctx, const SweepScene& scene, const Variant& variant, const
 namespace {
 
 // Specular-only pictures of `scene` for each light position, through one renderer whose uniforms
-// are rewritten per step; coverage from one ID render (the geometry does not move).
-std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene, const RenderOptions& ids,
-                                        const RenderOptions& specular, const std::vector<glm::dvec3>& positions) {
-    Coverage coverage;
-    {
-        Renderer r = create_renderer(ctx, scene, ids);
-        const AtScopeEnd destroy{[&] { destroy_renderer(r); }};
-        render_frames(r, 1);
-        const Readback back = read_back(r);
-        coverage.resize(back.ids.size());
-        for (size_t i = 0; i < back.ids.size(); ++i) coverage[i] = back.ids[i].x != 0;
-    }
+// are rewritten per step; coverage from one ID render (the geometry does not move). Each highlight is
+// found on the device where the sweep has the metrics pass, else on the CPU.
+std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene, RenderOptions ids, RenderOptions specular,
+                                        const std::vector<glm::dvec3>& positions, const SweepSettings& s) {
+    ids.metrics_input = specular.metrics_input = s.metrics != nullptr;
+    Renderer covered = create_renderer(ctx, scene, ids);
+    const AtScopeEnd destroy_covered{[&] { destroy_renderer(covered); }};
+    render_frames(covered, 1);
+    const Coverage coverage = s.metrics ? Coverage{} : coverage_of(read_back(covered));
     std::vector<Highlight> out;
     RenderOptions moving = specular;
     moving.bake_scene = false;  // the light moves every step: read it from the buffer, not a new pipeline
@@ -200,7 +238,8 @@ std::vector<Highlight> highlights_along(Context& ctx, const PreparedScene& scene
         r.scene.scene.lights[0].position = p;
         update_uniforms(r);
         render_frames(r, 1);
-        out.push_back(find_highlight(read_back(r).color, coverage));
+        out.push_back(s.metrics ? run_metrics(ctx, *s.metrics, {&covered.target, nullptr, &r.target}).highlight
+                                : find_highlight(read_back(r).color, coverage));
     }
     return out;
 }
@@ -260,13 +299,13 @@ std::vector<StabilitySeries> light_arc(Context& ctx, const SweepScene& scene, co
         if (!references.count(model.shading)) {
             references[model.shading] = labelled(scene.source + ", the light arc's " + reference_name(scene, model, s), [&] {
                 const ReferenceDraw draw = reference_draw(scene, model, s);
-                return highlights_along(ctx, draw.scene, draw.ids, draw.specular, positions);
+                return highlights_along(ctx, draw.scene, draw.ids, draw.specular, positions, s);
             });
             out.push_back(summarise("reference-" + model.name, angles, references[model.shading], references[model.shading]));
         }
         const auto h = labelled(scene.source + ", the light arc, " + v.name + " at " + level_text(scene, level), [&] {
             return highlights_along(ctx, prepared, options_for(v, s, true, SHADELAB_TERM_ALL),
-                                    options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions);
+                                    options_for(v, s, false, SHADELAB_TERM_SPECULAR), positions, s);
         });
         out.push_back(summarise(v.name, angles, h, references[model.shading]));
     }

@@ -2,6 +2,7 @@
 // and accuracy against the reference (image metrics and the highlight), plus the light-arc stability sweep.
 #pragma once
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "render/renderer.h"
 
 namespace shadelab {
+
+struct MetricsPass;
 
 // A shading variant: a built-in one, or a user's fragment shader run with phong.vert's inputs.
 struct Variant {
@@ -26,20 +29,26 @@ struct SweepSettings {
     // finest tessellation swept (meshes from files: as authored).
     int reference_factor = 4;
     int finest_level = 256;
+    // Where the error figures, the heat maps and the highlights are computed: on the device by this
+    // pass (gpu/metrics_pass.h), of the sweep's size, from the frames where they lie; or, where it is
+    // null, on the CPU after a readback (image/metrics.h), the oracle the pass is held to.
+    MetricsPass* metrics = nullptr;
 };
 
-// A rendered picture with its coverage and its specular-only twin.
+// A rendered picture, and its specular-only twin's highlight; measured against a reference where it has one.
 struct Shot {
     ImageF color;
-    Coverage coverage;
-    ImageF specular;
+    Coverage coverage;          // on the CPU only: what a reference's pictures are compared on
     Highlight highlight;
+    ErrorMetrics error;         // against the reference (measure); empty in a reference's own shot
+    std::vector<uint8_t> heat;  // RGBA8 at the sweep's size: heat_map against the reference (measure)
 };
 
 // The reference of one scene for one lighting model (Phong's R or Blinn's H), made once and reused.
 struct Reference {
     Shot shot;
     std::string kind;  // "analytic ray-cast", "phong as authored", "phong at tessellation N", ...
+    std::shared_ptr<const RenderTarget> frame;  // with the metrics pass: its colour and IDs on the device
 };
 
 struct Row {
