@@ -108,7 +108,7 @@ Synthetic synthetic(int w, int h, unsigned seed) {
     for (size_t i = 0; i < s.image.pixels.size(); ++i) {
         glm::vec4 b(unit(rng), unit(rng), unit(rng), 1), a = b;
         const int c = int(rng() % 3);
-        switch (rng() % 20) {
+        switch (rng() % 21) {
         case 0: break;                                     // exact
         case 1: a[c] += 2.0f / 255.0f; break;              // on the 2/255 line, give or take the rounding
         case 2: a[c] += 8.0f / 255.0f; break;
@@ -123,6 +123,7 @@ Synthetic synthetic(int w, int h, unsigned seed) {
         case 11: a[c] = -unit(rng); break;                 // below 0, as a user's variant may write
         case 12: a[c] = 1 + 3 * unit(rng); break;          // errors past 2, the histogram's last bin
         case 13: a[c] += 1e-6f * unit(rng); break;         // below 2^-16, bin 1
+        case 14: a[c] = 1.5f * std::numeric_limits<float>::min(), b[c] = std::numeric_limits<float>::min(); break;  // normal inputs, a subnormal difference
         default: a += glm::vec4(noise(rng), noise(rng), noise(rng), 0);
         }
         s.image.pixels[i] = a;

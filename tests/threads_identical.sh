@@ -13,13 +13,15 @@ for shading in flat gouraud phong blinn-phong; do
 done
 echo "identical with 1 and 2 raster threads"
 for n in 1 2; do
-  LP_NUM_THREADS=$n "$shadelab" compare --metrics gpu --shading gouraud,blinn-phong --tessellations 8,32 --details 1/4 --size 80x60 \
-    --frames 1 --sweep-light 8 --quiet --no-charts --out "$out/threads$n-compare" >/dev/null
+  # Large enough frames that lavapipe's two threads take the workgroups in turns (a sum in the order they
+  # happen to run, as float atomics would take it, then differs between these runs; at 80x60 it did not).
+  LP_NUM_THREADS=$n "$shadelab" compare --metrics gpu --shading gouraud,blinn-phong --tessellations 8 --details 1/4 --size 400x300 \
+    --frames 1 --sweep-light 6 --quiet --no-charts --out "$out/threads$n-compare" >/dev/null
 done
 figures() {
   /usr/bin/python3 -c 'import json, sys
 doc = json.load(open(sys.argv[1]))
-assert doc["metrics"] == "gpu" and len(doc["rows"]) == 26, "not the sweep asked for"
+assert doc["metrics"] == "gpu" and len(doc["rows"]) == 14, "not the sweep asked for"
 for r in doc["rows"]:
     del r["wall_ms"], r["gpu_ms"]
 print(json.dumps([doc["rows"], doc["stability"]], sort_keys=True, indent=0))' "$1"
