@@ -38,7 +38,7 @@ shadelab_add_shaders(shadelab_shaders
     phong.vert phong.frag phong.frag:WRITE_ID
     reference.vert reference.frag reference.frag:WRITE_ID
     edges.vert edges.frag  # the viewer's wireframe overlay
-    metrics_error.comp metrics_peak.comp metrics_centroid.comp metrics_reduce.comp)  # src/gpu/metrics_pass.h
+    metrics_error.comp metrics_peak.comp metrics_centroid.comp metrics_reduce.comp view_heat_map.comp)  # src/gpu/metrics_pass.h
 
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC

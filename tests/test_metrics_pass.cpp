@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/view_heatmap.h"
 #include "gpu/metrics_pass.h"
 #include "gpu_test_env.h"
 #include "oracle_check.h"
@@ -239,6 +240,59 @@ TEST_F(MetricsPassTest, EveryOracleSceneMatchesTheCpu) {
             EXPECT_GT(gpu.error.compared, 500) << c.name;
             for (Renderer* r : {&a, &b, &sp}) destroy_renderer(*r);
         }
+}
+
+// The viewer's heat map (record_heat_map) against difference_heatmap, its CPU copy: on the edge
+// pictures (NaN and Inf weigh 1; errors past the bar's top are white) and on a frame pair as the viewer
+// draws them, copied targets, flat against Phong. The largest difference equals exactly; the colours
+// within one step of 255, the device's rounding to 8 bits.
+TEST_F(MetricsPassTest, TheViewersHeatMapMatchesTheCpu) {
+    const auto check = [](MetricsPass& p, const RenderTarget& a, const RenderTarget& b, const ImageF& ca, const ImageF& cb, float range,
+                          const std::string& name) -> size_t {
+        SCOPED_TRACE(name);
+        immediate_submit(test::gpu(), [&](VkCommandBuffer cmd) {
+            record_heat_map(test::gpu(), cmd, p, a, b, range);
+            VkBufferImageCopy region{};
+            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.imageExtent = {p.extent.width, p.extent.height, 1};
+            vkCmdCopyImageToBuffer(cmd, p.heat.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, p.heat_readback.buffer, 1, &region);
+            transfer_to_host_barrier(cmd);
+        });
+        float largest = -1;
+        const std::vector<uint8_t> expected = encode_rgba8(difference_heatmap(ca, cb, range, largest), Encoding::Linear);
+        EXPECT_EQ(read_largest_error(p), largest);
+        const std::vector<uint8_t> heat = read_heat_map(p);
+        if (heat.size() != expected.size()) {
+            ADD_FAILURE() << "heat map of " << heat.size() << " bytes, not " << expected.size();
+            return 0;
+        }
+        size_t off = 0, white = 0;
+        for (size_t i = 0; i < heat.size(); ++i) off += std::abs(int(heat[i]) - int(expected[i])) > 1;
+        for (size_t i = 0; i < heat.size(); i += 4) white += heat[i] == 255 && heat[i + 1] == 255 && heat[i + 2] == 255;
+        EXPECT_EQ(off, 0u) << "heat map bytes more than 1 from the CPU's";
+        return white;
+    };
+    const Synthetic s = synthetic(173, 131, 4);
+    RenderTarget image = upload_frame(s.image, s.image_cov), reference = upload_frame(s.reference, s.reference_cov);
+    EXPECT_GT(check(pass({173, 131}), image, reference, s.image, s.reference, 0.02f, "edges"), 100u);
+    for (RenderTarget* t : {&image, &reference}) destroy_target(test::gpu(), *t);
+
+    const PreparedScene scene = prepare_scene(test::scene_from(R"({"objects": [{"mesh": {"primitive": "sphere", "segments": 12, "rings": 6},
+        "material": {"shininess": 100}}]})"));
+    RenderOptions o = test::options_for(Shading::Flat);
+    o.mapped_target = false;
+    o.bake_scene = false;
+    o.metrics_input = true;
+    RenderOptions ref = o;
+    ref.shading = Shading::Phong;
+    Renderer a = create_renderer(test::gpu(), scene, o), b = create_renderer(test::gpu(), scene, ref);
+    for (Renderer* r : {&a, &b}) render_frames(*r, 1);
+    const ImageF ca = read_back(a).color, cb = read_back(b).color;
+    check(pass({test::kWidth, test::kHeight}), a.target, b.target, ca, cb, 0.1f, "flat against phong");
+    EXPECT_GT(read_largest_error(pass({test::kWidth, test::kHeight})), 0.1f);
+    // The pass gave the frames back as it found them: read again, the same pictures.
+    EXPECT_EQ(read_back(a).color.pixels, ca.pixels);
+    for (Renderer* r : {&a, &b}) destroy_renderer(*r);
 }
 
 } // namespace

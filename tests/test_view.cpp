@@ -340,6 +340,11 @@ TEST(HeatMap, EqualPixelsAreBlackAndTheScaleSaturates) {
     const glm::vec3 half = heat_colour(0.5f);
     EXPECT_NEAR(m.at(1, 0).r, half.r, 1e-5f);
     EXPECT_NEAR(m.at(1, 0).g, half.g, 1e-5f);
+    // A NaN is no black: it weighs as the whole range, as in compare's metrics.
+    b.at(0, 0).r = std::nanf("");
+    const ImageF n = difference_heatmap(a, b, 0.1f, largest);
+    EXPECT_EQ(largest, 1.0f);
+    EXPECT_EQ(glm::vec3(n.at(0, 0)), glm::vec3(1));
 }
 
 TEST(HeatMap, ReferenceIsPhongFinerWithAnalyticNormals) {

@@ -265,12 +265,14 @@ int run_view(const ViewArgs& a) {
                     st.status = e.what();
                 }
             }
-            update_heat_map(views, st);
-
             ViewFrame f;
             f.left = &views.left;
-            f.picture = views.reference.ctx ? &views.heat_pixels : nullptr;
-            f.right = st.split && views.right.ctx && !f.picture ? &views.right : nullptr;
+            if (views.reference.ctx) {
+                f.reference = &views.reference;
+                f.heat = &views.heat;
+                f.heat_range = st.heat_range;
+            }
+            f.right = st.split && views.right.ctx && !f.heat ? &views.right : nullptr;
             f.divider = st.divider;
             f.edges_left = views.edges_left;
             f.edges_right = f.right ? views.edges_right : VK_NULL_HANDLE;
@@ -283,6 +285,8 @@ int run_view(const ViewArgs& a) {
             if (!stats.presented) continue;
             st.cpu_ms = stats.cpu_ms;
             st.gpu_ms = stats.gpu_ms;
+            // Drawn in the next frame's panel: a frame late, and no wait of its own.
+            if (f.heat) st.heat_largest = stats.heat_largest;
             have_shot = f.screenshot;
             if (act.screenshot) {
                 const std::string path = "shadelab-view-" + std::to_string(++screenshots) + ".png";

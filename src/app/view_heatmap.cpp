@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "image/metrics.h"
+
 namespace shadelab {
 
 Scene heat_reference_scene(const Scene& scene) {
@@ -47,11 +49,11 @@ glm::vec3 heat_colour(float t) {
 ImageF difference_heatmap(const ImageF& a, const ImageF& b, float range, float& largest) {
     ImageF out(a.width, a.height, glm::vec4(0, 0, 0, 1));
     largest = 0;
+    const float scale = heat_scale(range);
     for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
-        const glm::vec4 d = glm::abs(a.pixels[i] - b.pixels[i]);
-        const float m = std::max({d.r, d.g, d.b});
-        largest = std::max(largest, m);
-        out.pixels[i] = glm::vec4(heat_colour(m / std::max(range, 1e-6f)), 1.0f);
+        const float e = pixel_error(a.pixels[i], b.pixels[i]).e;
+        largest = std::max(largest, e);
+        out.pixels[i] = glm::vec4(heat_colour(e * scale), 1.0f);
     }
     return out;
 }

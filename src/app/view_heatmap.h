@@ -1,5 +1,6 @@
 // The viewer's difference heat map: the current variant against Phong on a finely tessellated copy of
-// the scene, both drawn by the shared renderer and read back, mapped through a colour scale.
+// the scene, both drawn by the shared renderer, their difference mapped through a colour scale by the
+// metrics pass on the device (record_heat_map in gpu/metrics_pass.h) every frame.
 #pragma once
 #include <glm/glm.hpp>
 
@@ -18,8 +19,9 @@ Scene heat_reference_scene(const Scene& scene);
 // pixel looks like an empty background).
 glm::vec3 heat_colour(float t);
 
-// Per pixel the largest channel difference |a - b|, divided by `range` and mapped by heat_colour.
-// `largest` returns the largest difference found. Both images must have the same size.
+// Per pixel the error of a against b (pixel_error in image/metrics.h: a NaN or Inf weighs 1), times
+// heat_scale(range) and mapped by heat_colour; `largest` returns the largest error. Both images must
+// have the same size. What shaders/view_heat_map.comp computes, on the CPU: its oracle.
 ImageF difference_heatmap(const ImageF& a, const ImageF& b, float range, float& largest);
 
 } // namespace shadelab

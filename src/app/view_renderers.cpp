@@ -1,8 +1,5 @@
 #include "app/view_renderers.h"
 
-#include <algorithm>
-#include <cstring>
-
 #include "app/view_detail.h"
 #include "app/view_heatmap.h"
 #include "gpu/edges.h"
@@ -19,6 +16,7 @@ RenderOptions options_for(const ViewState& st, Shading shading, VkExtent2D exten
     o.terms = st.terms;  // the heat map's reference too: like is compared with like
     o.bake_scene = false;  // the camera, lights and materials may change every frame
     o.mapped_target = false;  // blitted to the window, as TRANSFER_SRC_OPTIMAL
+    o.metrics_input = st.heat;  // the heat map reads the variant's frame and the reference's where they lie
     return o;
 }
 
@@ -34,10 +32,6 @@ Renderer build_variant(Context& ctx, const ViewState& st, Shading shading, VkExt
     prepare.view_height = int(extent.height);
     prepare.chains = object_chains(st);
     return create_renderer(ctx, prepare_scene(resolve_auto_tessellation(st.scene, shading, int(extent.width), int(extent.height)), prepare), o);
-}
-
-Buffer heat_buffer(const Context& ctx, VkExtent2D e) {
-    return create_buffer(ctx, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
 }
 
 void sync_uniforms(Renderer& r, const ViewState& st) {
@@ -67,7 +61,7 @@ ViewRenderers build_view_renderers(Context& ctx, const ViewState& st, VkExtent2D
             prepare.chains = object_chains(st);  // the authored meshes, not read again
             r.reference = create_renderer(ctx, prepare_scene(heat_reference_scene(st.scene), prepare),
                                           options_for(st, Shading::Phong, extent));
-            r.heat_pixels = heat_buffer(ctx, extent);
+            r.heat = create_metrics_pass(ctx, extent);
         }
     } catch (...) {
         destroy_view_renderers(ctx, r);
@@ -80,7 +74,7 @@ void destroy_view_renderers(const Context& ctx, ViewRenderers& r) {
     vkDeviceWaitIdle(ctx.device);
     if (r.edges_left) vkDestroyPipeline(ctx.device, r.edges_left, nullptr);
     if (r.edges_right) vkDestroyPipeline(ctx.device, r.edges_right, nullptr);
-    destroy_buffer(ctx, r.heat_pixels);
+    destroy_metrics_pass(ctx, r.heat);
     destroy_renderer(r.reference);
     destroy_renderer(r.right);
     destroy_renderer(r.left);
@@ -90,29 +84,13 @@ void destroy_view_renderers(const Context& ctx, ViewRenderers& r) {
 void resize_view_renderers(const Context& ctx, ViewRenderers& r, VkExtent2D extent) {
     vkDeviceWaitIdle(ctx.device);
     for (Renderer* x : {&r.left, &r.right, &r.reference})
-        if (x->ctx) resize_renderer(*x, extent.width, extent.height);  // the heat map reads their readbacks
-    if (r.heat_pixels.buffer) {
-        destroy_buffer(ctx, r.heat_pixels);
-        r.heat_pixels = heat_buffer(ctx, extent);
-    }
-    r.heat_stale = true;
+        if (x->ctx) resize_renderer(*x, extent.width, extent.height);
+    if (r.heat.layout) resize_metrics_pass(ctx, r.heat, extent);
 }
 
 void sync_view_uniforms(ViewRenderers& r, const ViewState& st) {
     for (Renderer* x : {&r.left, &r.right, &r.reference})
         if (x->ctx) sync_uniforms(*x, st);
-    r.heat_stale = true;
-}
-
-void update_heat_map(ViewRenderers& r, ViewState& st) {
-    if (!r.reference.ctx || !r.heat_stale) return;
-    render_frames(r.left, 1);
-    render_frames(r.reference, 1);
-    const ImageF a = read_back(r.left).color;
-    const ImageF b = read_back(r.reference).color;
-    const std::vector<uint8_t> bytes = encode_rgba8(difference_heatmap(a, b, st.heat_range, st.heat_largest), Encoding::Linear);
-    std::memcpy(r.heat_pixels.mapped, bytes.data(), std::min(bytes.size(), size_t(r.heat_pixels.size)));
-    r.heat_stale = false;
 }
 
 std::vector<DetailChoice> detail_choices(const Renderer& r) {

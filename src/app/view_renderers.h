@@ -5,6 +5,7 @@
 
 #include "app/view_reload.h"
 #include "app/view_ui.h"
+#include "gpu/metrics_pass.h"
 #include "render/renderer.h"
 
 namespace shadelab {
@@ -15,8 +16,7 @@ struct ViewRenderers {
     VkPipeline edges_left = VK_NULL_HANDLE;     // show edges only: gpu/edges.h, per vertex layout
     VkPipeline edges_right = VK_NULL_HANDLE;
     Renderer reference;                         // heat map only: Phong, fine (view_heatmap.h)
-    Buffer heat_pixels;                         // heat map only: RGBA8, the window's size
-    bool heat_stale = true;                     // the scene, view or size changed since the map was made
+    MetricsPass heat;                           // heat map only: record_heat_map's pass, the window's size
 };
 
 // Run-time compiled shaders (hot reload) by variant_slot; a variant without one uses the embedded SPIR-V.
@@ -25,17 +25,15 @@ using ShaderOverrides = std::map<int, VariantSpirv>;
 int variant_slot(Shading shading);
 
 // Builds everything the state asks for at `extent`, all or nothing (throws InputError for a bad OBJ,
-// EnvironmentError for a pipeline that cannot be made; nothing is left behind).
+// EnvironmentError for a pipeline that cannot be made, or a heat map on a device without the metrics
+// pass; nothing is left behind).
 ViewRenderers build_view_renderers(Context& ctx, const ViewState& st, VkExtent2D extent, const ShaderOverrides& shaders);
 void destroy_view_renderers(const Context& ctx, ViewRenderers& r);
 
-// New targets (and readback buffers) after the window changed size.
+// New targets (and the heat map) after the window changed size.
 void resize_view_renderers(const Context& ctx, ViewRenderers& r, VkExtent2D extent);
 // The live scene's camera, lights, background and materials into every renderer's uniforms.
 void sync_view_uniforms(ViewRenderers& r, const ViewState& st);
-// Recomputes the heat map if it is on and stale: both pictures through the headless path
-// (render_frames, read_back), the difference on the CPU. Sets st.heat_largest.
-void update_heat_map(ViewRenderers& r, ViewState& st);
 
 size_t triangle_count(const Renderer& r);
 // Each object's level of detail as `r` draws it.

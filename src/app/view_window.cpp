@@ -147,8 +147,12 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
     // The one rendering path: the same record_frame as `shadelab render`, into the same float target.
     const Renderer& left = *f.left;
     const VkExtent2D e = w.composite.extent;
-    if (!f.picture) {
-        record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), &left.queries);
+    record_frame(cmd, left.target, left.gpu, left.layout, left.pipeline, glm::vec3(left.scene.scene.background), &left.queries);
+    if (f.heat) {
+        const Renderer& ref = *f.reference;
+        record_frame(cmd, ref.target, ref.gpu, ref.layout, ref.pipeline, glm::vec3(ref.scene.scene.background), &ref.queries);
+        record_heat_map(ctx, cmd, *f.heat, left.target, ref.target, f.heat_range);
+    } else {
         if (f.edges_left) record_edges(cmd, left.target, left.gpu, left.layout, f.edges_left);
         if (f.right) {
             record_frame(cmd, f.right->target, f.right->gpu, f.right->layout, f.right->pipeline,
@@ -159,11 +163,10 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
 
     transition_image(cmd, w.composite.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    if (f.picture) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {e.width, e.height, 1};
-        vkCmdCopyBufferToImage(cmd, f.picture->buffer, w.composite.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    if (f.heat) {
+        VkImageBlit b = full_blit(e, 0, int32_t(e.width));
+        vkCmdBlitImage(cmd, f.heat->heat.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, w.composite.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       1, &b, VK_FILTER_NEAREST);
     } else {
         const int32_t split = f.right ? int32_t(std::lround(double(f.divider) * e.width)) : int32_t(e.width);
         if (split > 0) {
@@ -241,6 +244,8 @@ FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& f) {
     VK_CHECK(vkResetFences(ctx.device, 1, &w.fence));
     stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.gpu_ms = read_queries(ctx, left.queries).gpu_ms;
+    // No readback of its own: the frame's fence, which every frame waits for, covers the pass's result.
+    if (f.heat) stats.heat_largest = read_largest_error(*f.heat);
     return stats;
 }
 

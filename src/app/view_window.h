@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gpu/imgui_overlay.h"
+#include "gpu/metrics_pass.h"
 #include "gpu/swapchain.h"
 #include "image/image.h"
 #include "render/renderer.h"
@@ -49,7 +50,11 @@ struct ViewFrame {
     float divider = 0.5f;             // fraction of the width
     VkPipeline edges_left = VK_NULL_HANDLE;   // "show edges": gpu/edges.h pipelines for each side, or none
     VkPipeline edges_right = VK_NULL_HANDLE;
-    const Buffer* picture = nullptr;  // instead of the renderers: RGBA8 pixels of the composite's size (the heat map)
+    // The heat map instead of the picture: `left` against `reference`, both drawn in this frame and their
+    // difference made by `heat` (record_heat_map in gpu/metrics_pass.h), `heat_range` at the bar's top.
+    const Renderer* reference = nullptr;
+    MetricsPass* heat = nullptr;
+    float heat_range = 0.1f;
     ImDrawData* ui = nullptr;         // nullptr: no overlay pass at all (--hide-ui)
     bool screenshot = false;          // also copy the composite to w.screenshot
 };
@@ -57,11 +62,13 @@ struct ViewFrame {
 struct FrameStats {
     double cpu_ms = 0;       // recording, submission and the fence wait
     double gpu_ms = 0;       // the left renderer's timestamps
+    float heat_largest = 0;  // with the heat map: this frame's largest difference, read once its fence has passed
     bool out_of_date = false;  // the swapchain needs resize_view_window before the next frame
     bool presented = false;
 };
 
-// Records both record_frame calls (or copies `picture`) and the composite, submits, presents and waits for the frame.
+// Records both record_frame calls (or the variant's, the reference's and the heat map) and the composite,
+// submits, presents and waits for the frame.
 // The renderers' targets must have the composite's extent.
 FrameStats draw_view_frame(ViewWindow& w, const ViewFrame& frame);
 

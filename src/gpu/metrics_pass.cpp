@@ -78,31 +78,22 @@ void create_layouts(const Context& ctx, MetricsPass& p) {
     VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &p.set));
 }
 
-// The job's images and buffers into the set; a binding the job has no image for keeps what it held,
-// which no pipeline this job dispatches reads.
-void write_set(const Context& ctx, const MetricsPass& p, const MetricsJob& job) {
-    std::array<VkDescriptorImageInfo, 6> images{};
-    std::array<VkWriteDescriptorSet, 8> writes{};
-    uint32_t count = 0;
-    const auto image = [&](uint32_t binding, const Image& img) {
-        images[binding] = {VK_NULL_HANDLE, img.view, VK_IMAGE_LAYOUT_GENERAL};
-        writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, binding, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                           &images[binding], nullptr, nullptr};
-    };
-    image(SHADELAB_METRICS_IMAGE, job.image->color);
-    image(SHADELAB_METRICS_IMAGE_IDS, job.image->ids);
-    if (job.reference) {
-        image(SHADELAB_METRICS_REFERENCE, job.reference->color);
-        image(SHADELAB_METRICS_REFERENCE_IDS, job.reference->ids);
+// `images` (binding, image) and the buffers into the set; a binding not given keeps what it held, which
+// no pipeline the job dispatches reads.
+void write_set(const Context& ctx, const MetricsPass& p, const std::vector<std::pair<uint32_t, const Image*>>& images) {
+    std::vector<VkDescriptorImageInfo> infos(images.size());
+    std::vector<VkWriteDescriptorSet> writes;
+    for (size_t i = 0; i < images.size(); ++i) {
+        infos[i] = {VK_NULL_HANDLE, images[i].second->view, VK_IMAGE_LAYOUT_GENERAL};
+        writes.push_back({VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, images[i].first, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                          &infos[i], nullptr, nullptr});
     }
-    if (job.specular) image(SHADELAB_METRICS_SPECULAR, job.specular->color);
-    image(SHADELAB_METRICS_HEAT, p.heat);
     const VkDescriptorBufferInfo partials{p.partials.buffer, 0, VK_WHOLE_SIZE}, result{p.result.buffer, 0, VK_WHOLE_SIZE};
-    writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_PARTIALS, 0, 1,
-                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &partials, nullptr};
-    writes[count++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_RESULT, 0, 1,
-                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &result, nullptr};
-    vkUpdateDescriptorSets(ctx.device, count, writes.data(), 0, nullptr);
+    writes.push_back({VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_PARTIALS, 0, 1,
+                      VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &partials, nullptr});
+    writes.push_back({VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, p.set, SHADELAB_METRICS_RESULT, 0, 1,
+                      VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &result, nullptr});
+    vkUpdateDescriptorSets(ctx.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
 void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
@@ -114,27 +105,11 @@ void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAcce
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-// The frames' colour and ID images the job reads, each once, with the target it belongs to.
+// A frame's image the job reads, with the target it belongs to, for its layout.
 struct Input {
-    VkImage image;
+    const Image* image;
     const RenderTarget* target;
 };
-std::vector<Input> inputs_of(const MetricsJob& job) {
-    std::vector<Input> out;
-    const auto add = [&](const Image& img, const RenderTarget* t) {
-        for (const Input& i : out)
-            if (i.image == img.image) return;
-        out.push_back({img.image, t});
-    };
-    add(job.image->color, job.image);
-    add(job.image->ids, job.image);
-    if (job.reference) {
-        add(job.reference->color, job.reference);
-        add(job.reference->ids, job.reference);
-    }
-    if (job.specular) add(job.specular->color, job.specular);
-    return out;
-}
 
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stage,
                                     VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
@@ -161,6 +136,57 @@ void barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& ima
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// The start of a job: its counters at 0 (the histogram, the peak and the largest error are atomics),
+// and so are the partials of the dispatches it leaves out, which the reduction adds all the same; the
+// frames' attachment writes, wherever they were recorded, before the shaders' reads, each image once
+// (the layout transitions chain to whatever barrier record_frame ended with, hence all commands); the
+// heat map's old contents dropped, as every pixel is written again.
+void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs) {
+    vkCmdFillBuffer(cmd, p.result.buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
+    std::vector<VkImageMemoryBarrier2> images;
+    for (const Input& in : inputs)
+        images.push_back(image_barrier(in.image->image, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
+    images.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
+    barriers(cmd, images,
+             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+}
+
+// The end of a job: the results to the host, the frames back in their layouts, the heat map ready
+// for a copy or a blit.
+void end_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs) {
+    std::vector<VkImageMemoryBarrier2> images;
+    for (const Input& in : inputs)
+        images.push_back(image_barrier(in.image->image, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                       0, frame_next_stage(*in.target), frame_next_access(*in.target)));
+    images.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                   VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));
+    barriers(cmd, images,
+             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
+}
+
+// The pipeline in `slot`, made the first time a job needs it: compare's four, or the viewer's one.
+VkPipeline pipeline(const Context& ctx, const MetricsPass& p, VkPipeline& slot, const char* name) {
+    if (!slot) slot = compute_pipeline(ctx, p.layout, name);
+    return slot;
+}
+
+void check_extent(const MetricsPass& p, const RenderTarget* t) {
+    if (t && (t->extent.width != p.extent.width || t->extent.height != p.extent.height))
+        throw EnvironmentError("internal: a frame of another size than the metrics pass's");
+}
+
+void create_heat(const Context& ctx, MetricsPass& p) {
+    p.heat = create_image(ctx, p.extent, kHeatFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    p.heat_readback = create_buffer(ctx, VkDeviceSize(p.extent.width) * p.extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+}
+
 } // namespace
 
 bool metrics_pass_supported(const Context& ctx) {
@@ -175,15 +201,10 @@ MetricsPass create_metrics_pass(const Context& ctx, VkExtent2D extent) {
     p.extent = extent;
     try {
         create_layouts(ctx, p);
-        p.error = compute_pipeline(ctx, p.layout, "metrics_error.comp");
-        p.peak = compute_pipeline(ctx, p.layout, "metrics_peak.comp");
-        p.centroid = compute_pipeline(ctx, p.layout, "metrics_centroid.comp");
-        p.reduce = compute_pipeline(ctx, p.layout, "metrics_reduce.comp");
         p.partials = create_buffer(ctx, SHADELAB_METRICS_INVOCATIONS * sizeof(MetricSums),
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         p.result = create_buffer(ctx, kResultBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        p.heat = create_image(ctx, extent, kHeatFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-        p.heat_readback = create_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        create_heat(ctx, p);
     } catch (...) {
         destroy_metrics_pass(ctx, p);
         throw;
@@ -193,7 +214,7 @@ MetricsPass create_metrics_pass(const Context& ctx, VkExtent2D extent) {
 
 void destroy_metrics_pass(const Context& ctx, MetricsPass& p) {
     if (!ctx.device) return;
-    for (VkPipeline pipeline : {p.error, p.peak, p.centroid, p.reduce})
+    for (VkPipeline pipeline : {p.error, p.peak, p.centroid, p.reduce, p.view_heat})
         if (pipeline) vkDestroyPipeline(ctx.device, pipeline, nullptr);
     if (p.pool) vkDestroyDescriptorPool(ctx.device, p.pool, nullptr);  // and its set
     if (p.layout) vkDestroyPipelineLayout(ctx.device, p.layout, nullptr);
@@ -205,63 +226,55 @@ void destroy_metrics_pass(const Context& ctx, MetricsPass& p) {
     p = MetricsPass{};
 }
 
+void resize_metrics_pass(const Context& ctx, MetricsPass& p, VkExtent2D extent) {
+    destroy_image(ctx, p.heat);
+    destroy_buffer(ctx, p.heat_readback);
+    p.extent = extent;
+    create_heat(ctx, p);
+}
+
 void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, const MetricsJob& job) {
     if (!job.image || !job.image->ids.image || (job.reference && !job.reference->ids.image))
         throw EnvironmentError("internal: the metrics pass needs frames with IDs");
-    for (const RenderTarget* t : {job.image, job.reference, job.specular})
-        if (t && (t->extent.width != p.extent.width || t->extent.height != p.extent.height))
-            throw EnvironmentError("internal: a frame of another size than the metrics pass's");
-    write_set(ctx, p, job);
-    // The counters start at 0 (the histogram and the peak are atomics), and so do the partials of the
-    // dispatches this job leaves out, which the reduction adds all the same.
-    vkCmdFillBuffer(cmd, p.result.buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
-
-    // The frames' attachment writes, wherever they were recorded, before the shaders' reads; the
-    // layout transitions chain to whatever barrier record_frame ended with (hence all commands).
-    const std::vector<Input> inputs = inputs_of(job);
-    std::vector<VkImageMemoryBarrier2> to_read, to_return;
-    for (const Input& in : inputs) {
-        to_read.push_back(image_barrier(in.image, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
-        to_return.push_back(image_barrier(in.image, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                          0, frame_next_stage(*in.target), frame_next_access(*in.target)));
+    for (const RenderTarget* t : {job.image, job.reference, job.specular}) check_extent(p, t);
+    std::vector<std::pair<uint32_t, const Image*>> bound{{SHADELAB_METRICS_HEAT, &p.heat}};
+    std::vector<Input> inputs;
+    const auto read = [&](uint32_t binding, const Image& image, const RenderTarget* target) {
+        bound.push_back({binding, &image});
+        for (const Input& in : inputs)
+            if (in.image->image == image.image) return;  // one barrier an image
+        inputs.push_back({&image, target});
+    };
+    read(SHADELAB_METRICS_IMAGE, job.image->color, job.image);
+    read(SHADELAB_METRICS_IMAGE_IDS, job.image->ids, job.image);
+    if (job.reference) {
+        read(SHADELAB_METRICS_REFERENCE, job.reference->color, job.reference);
+        read(SHADELAB_METRICS_REFERENCE_IDS, job.reference->ids, job.reference);
     }
-    // The heat map's old contents go: every pixel is written again.
-    to_read.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
-    to_return.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                      VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));
-    constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    barriers(cmd, to_read,
-             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kReadWrite});
+    if (job.specular) read(SHADELAB_METRICS_SPECULAR, job.specular->color, job.specular);
+    write_set(ctx, p, bound);
+    begin_job(cmd, p, inputs);
 
     const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(job.full_scale)};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
-    const auto dispatch = [&](VkPipeline pipeline, uint32_t groups) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    const auto dispatch = [&](VkPipeline& slot, const char* name, uint32_t groups) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(ctx, p, slot, name));
         vkCmdDispatch(cmd, groups, 1, 1);
     };
+    constexpr VkAccessFlags2 kReadWrite = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     // The error and the peak write apart (partials' error fields and the histogram; total.peak).
-    if (job.reference) dispatch(p.error, SHADELAB_METRICS_GROUPS);
+    if (job.reference) dispatch(p.error, "metrics_error.comp", SHADELAB_METRICS_GROUPS);
     if (job.specular) {
-        dispatch(p.peak, SHADELAB_METRICS_GROUPS);
+        dispatch(p.peak, "metrics_peak.comp", SHADELAB_METRICS_GROUPS);
         memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, kReadWrite);
-        dispatch(p.centroid, SHADELAB_METRICS_GROUPS);
+        dispatch(p.centroid, "metrics_centroid.comp", SHADELAB_METRICS_GROUPS);
     }
     memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    kReadWrite);
-    dispatch(p.reduce, 1);
-
-    // The results to the host, the frames back as they were, the heat map to a copy or a blit.
-    barriers(cmd, to_return,
-             {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT});
+    dispatch(p.reduce, "metrics_reduce.comp", 1);
+    end_job(cmd, p, inputs);
     if (job.copy_heat) {
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -270,6 +283,23 @@ void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, con
         transfer_to_host_barrier(cmd);
     }
 }
+
+void record_heat_map(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, const RenderTarget& image, const RenderTarget& reference,
+                     float range) {
+    check_extent(p, &image);
+    check_extent(p, &reference);
+    write_set(ctx, p, {{SHADELAB_METRICS_IMAGE, &image.color}, {SHADELAB_METRICS_REFERENCE, &reference.color}, {SHADELAB_METRICS_HEAT, &p.heat}});
+    const std::vector<Input> inputs{{&image.color, &image}, {&reference.color, &reference}};
+    begin_job(cmd, p, inputs);
+    const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(range)};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
+    vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(ctx, p, p.view_heat, "view_heat_map.comp"));
+    vkCmdDispatch(cmd, SHADELAB_METRICS_GROUPS, 1, 1);
+    end_job(cmd, p, inputs);
+}
+
+float read_largest_error(const MetricsPass& p) { return std::bit_cast<float>(read_metric_sums(p).largest); }
 
 MetricSums read_metric_sums(const MetricsPass& p) {
     MetricSums s;

@@ -29,9 +29,10 @@ struct MetricsPass {
     VkPipeline peak = VK_NULL_HANDLE;
     VkPipeline centroid = VK_NULL_HANDLE;
     VkPipeline reduce = VK_NULL_HANDLE;
+    VkPipeline view_heat = VK_NULL_HANDLE;  // view_heat_map.comp; each pipeline is made when a job first needs it
     Buffer partials;       // SHADELAB_METRICS_INVOCATIONS MetricSums, one an invocation
     Buffer result;         // MetricSums, then the histogram's SHADELAB_ERROR_BINS counts
-    Image heat;            // RGBA8 at `extent`: the heat map of the last job with a reference
+    Image heat;            // RGBA8 at `extent`: the heat map of the last job with a reference, or record_heat_map's
     Buffer heat_readback;  // where a job with copy_heat copies it
     VkExtent2D extent{};
 };
@@ -43,6 +44,8 @@ bool metrics_pass_supported(const Context& ctx);
 // For frames of `extent`. Throws EnvironmentError (on a device without metrics_pass_supported too).
 MetricsPass create_metrics_pass(const Context& ctx, VkExtent2D extent);
 void destroy_metrics_pass(const Context& ctx, MetricsPass& pass);
+// A new heat map for frames of `extent` (the viewer's window resized). Only while no job is in flight.
+void resize_metrics_pass(const Context& ctx, MetricsPass& pass, VkExtent2D extent);
 
 // What one job measures. Each target is a frame as record_frame leaves it (in a submission before, or
 // earlier in the same command buffer), of the pass's extent, made with RenderOptions::metrics_input.
@@ -59,6 +62,14 @@ struct MetricsJob {
 // layouts they were found in, so that read_back still reads them. No earlier job of this pass may be
 // in flight: its descriptor set is rewritten.
 void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& pass, const MetricsJob& job);
+
+// The viewer's heat map (difference_heatmap in app/view_heatmap.h): each pixel's error of `image`
+// against `reference`, colour only, coloured by the viewer's scale with `range` at its top, into
+// pass.heat, left in TRANSFER_SRC_OPTIMAL for a blit; and the largest error, for read_largest_error
+// once the submission has finished. The frames as for record_metrics, without IDs.
+void record_heat_map(const Context& ctx, VkCommandBuffer cmd, MetricsPass& pass, const RenderTarget& image, const RenderTarget& reference,
+                     float range);
+float read_largest_error(const MetricsPass& pass);
 
 struct MetricsResults {
     ErrorMetrics error;   // as compare_images, its p99_err from the histogram (error_metrics); zero without a reference
