@@ -137,13 +137,13 @@ void barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& ima
 }
 
 // The start of a job: its counters at 0 (the histogram, the peak and the largest error are atomics),
-// and so are the partials of the dispatches it leaves out, which the reduction adds all the same; the
-// frames' attachment writes, wherever they were recorded, before the shaders' reads, each image once
+// and with `partials`, so are the partials of the dispatches it leaves out, which the reduction adds
+// all the same; the frames' attachment writes, wherever they were recorded, before the shaders' reads, each image once
 // (the layout transitions chain to whatever barrier record_frame ended with, hence all commands); the
 // heat map's old contents dropped, as every pixel is written again.
-void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs) {
+void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs, bool partials) {
     vkCmdFillBuffer(cmd, p.result.buffer, 0, VK_WHOLE_SIZE, 0);
-    vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
+    if (partials) vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
     std::vector<VkImageMemoryBarrier2> images;
     for (const Input& in : inputs)
         images.push_back(image_barrier(in.image->image, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
@@ -253,7 +253,7 @@ void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, con
     }
     if (job.specular) read(SHADELAB_METRICS_SPECULAR, job.specular->color, job.specular);
     write_set(ctx, p, bound);
-    begin_job(cmd, p, inputs);
+    begin_job(cmd, p, inputs, true);
 
     const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(job.full_scale)};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
@@ -290,7 +290,7 @@ void record_heat_map(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, co
     check_extent(p, &reference);
     write_set(ctx, p, {{SHADELAB_METRICS_IMAGE, &image.color}, {SHADELAB_METRICS_REFERENCE, &reference.color}, {SHADELAB_METRICS_HEAT, &p.heat}});
     const std::vector<Input> inputs{{&image.color, &image}, {&reference.color, &reference}};
-    begin_job(cmd, p, inputs);
+    begin_job(cmd, p, inputs, false);  // the viewer's shader sums nothing
     const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(range)};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
