@@ -28,14 +28,22 @@ layout(set = 0, binding = SHADELAB_METRICS_RESULT, std430) buffer Result {
 
 layout(push_constant) uniform Settings {
     uint width, height;
+    uvec2 step;            // SHADELAB_METRICS_INVOCATIONS pixels on: (its remainder, its whole rows) of a width
     float over_2, over_8;  // the thresholds of the counts (kOver2, kOver8 in image/metrics.h)
     float heat_scale;      // 1 / the heat map's full scale
 } settings;
 
-// Invocation `gl_GlobalInvocationID.x` visits pixels i, i + INVOCATIONS, ... in that order.
-#define FOR_EACH_PIXEL(i, p)                                                                         \
-    for (uint i = gl_GlobalInvocationID.x; i < settings.width * settings.height; i += SHADELAB_METRICS_INVOCATIONS) { \
-        const ivec2 p = ivec2(i % settings.width, i / settings.width);
+// Invocation k visits pixels k, k + INVOCATIONS, k + 2 INVOCATIONS, ... in that order, row by row;
+// each next pixel stepped from the last by settings.step (INVOCATIONS as whole rows and the rest),
+// not divided out of its index.
+uvec2 first_pixel() { return uvec2(gl_GlobalInvocationID.x % settings.width, gl_GlobalInvocationID.x / settings.width); }
+uvec2 next_pixel(uvec2 p) {
+    p += settings.step;
+    return p.x >= settings.width ? uvec2(p.x - settings.width, p.y + 1u) : p;
+}
+#define FOR_EACH_PIXEL(p) \
+    for (uvec2 pixel_ = first_pixel(); pixel_.y < settings.height; pixel_ = next_pixel(pixel_)) { \
+        const ivec2 p = ivec2(pixel_);
 #define END_EACH_PIXEL }
 
 // A subnormal read as 0, as the CPU does: whether a device flushes them is its own choice

@@ -10,7 +10,7 @@ void main() {
     dvec3 sums = dvec3(0.0);
     uint pixels = 0u;
     if (peak > 0.0) {
-        FOR_EACH_PIXEL(i, p)
+        FOR_EACH_PIXEL(p)
             const float v = intensity(imageLoad(specular, p));
             if (imageLoad(image_ids, p).x != 0u && v + v >= peak) {
                 sums += double(v) * dvec3(1.0, double(p.x) + 0.5, double(p.y) + 0.5);

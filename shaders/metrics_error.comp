@@ -15,7 +15,7 @@ void main() {
     dvec3 squares = dvec3(0.0);
     float largest = 0.0;
     uint compared = 0u, mismatched = 0u, nonfinite = 0u, over_2 = 0u, over_8 = 0u;
-    FOR_EACH_PIXEL(i, p)
+    FOR_EACH_PIXEL(p)
         const bool a = imageLoad(image_ids, p).x != 0u, b = imageLoad(reference_ids, p).x != 0u;
         vec4 colour = vec4(0.15, 0.15, 0.15, 1.0);  // covered by neither
         if (a != b) {

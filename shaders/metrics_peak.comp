@@ -7,7 +7,7 @@
 
 void main() {
     float peak = 0.0;
-    FOR_EACH_PIXEL(i, p)
+    FOR_EACH_PIXEL(p)
         if (imageLoad(image_ids, p).x != 0u) peak = max(peak, intensity(imageLoad(specular, p)));
     END_EACH_PIXEL
     atomicMax(total.peak, floatBitsToUint(peak));

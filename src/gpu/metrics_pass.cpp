@@ -15,9 +15,15 @@ namespace {
 // The push constants of shaders/metrics.glsl.
 struct Settings {
     uint32_t width, height;
+    uint32_t step_x, step_y;
     float over_2, over_8;
     float heat_scale;
 };
+
+Settings settings_for(const MetricsPass& p, float heat_scale) {
+    return {p.extent.width, p.extent.height, SHADELAB_METRICS_INVOCATIONS % p.extent.width, SHADELAB_METRICS_INVOCATIONS / p.extent.width,
+            kOver2, kOver8, heat_scale};
+}
 
 constexpr VkFormat kHeatFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkDeviceSize kResultBytes = sizeof(MetricSums) + SHADELAB_ERROR_BINS * sizeof(uint32_t);
@@ -255,7 +261,7 @@ void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, con
     write_set(ctx, p, bound);
     begin_job(cmd, p, inputs, true);
 
-    const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(job.full_scale)};
+    const Settings settings = settings_for(p, heat_scale(job.full_scale));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
     const auto dispatch = [&](VkPipeline& slot, const char* name, uint32_t groups) {
@@ -291,7 +297,7 @@ void record_heat_map(const Context& ctx, VkCommandBuffer cmd, MetricsPass& p, co
     write_set(ctx, p, {{SHADELAB_METRICS_IMAGE, &image.color}, {SHADELAB_METRICS_REFERENCE, &reference.color}, {SHADELAB_METRICS_HEAT, &p.heat}});
     const std::vector<Input> inputs{{&image.color, &image}, {&reference.color, &reference}};
     begin_job(cmd, p, inputs, false);  // the viewer's shader sums nothing
-    const Settings settings{p.extent.width, p.extent.height, kOver2, kOver8, heat_scale(range)};
+    const Settings settings = settings_for(p, heat_scale(range));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &p.set, 0, nullptr);
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(settings), &settings);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(ctx, p, p.view_heat, "view_heat_map.comp"));
