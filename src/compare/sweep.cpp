@@ -58,6 +58,9 @@ Shot shoot(Context& ctx, const PreparedScene& scene, RenderOptions colour, Rende
     Renderer sp = create_renderer(ctx, scene, specular);
     const AtScopeEnd destroy_specular{[&] { destroy_renderer(sp); }};
     render_frames(sp, 1);
+    // A reference is measured the way its configurations are: on the device, its frame; on the CPU, its pictures.
+    if (reference && (s.metrics ? !reference->frame : reference->shot.coverage.empty()))
+        throw EnvironmentError("internal: a reference made for the other metrics path");
     Shot shot;
     if (s.metrics) {
         const MetricsJob job{&c.target, reference ? reference->frame.get() : nullptr, &sp.target, 0.1, reference != nullptr};
