@@ -16,7 +16,7 @@ list(APPEND SHADELAB_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
-# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, images.
+# CPU-only tests: lighting oracle, meshes, normals, OBJ, scene reader, framing, images.
 add_executable(shadelab_unit_tests
   test_lighting.cpp
   test_primitives.cpp
@@ -26,13 +26,16 @@ add_executable(shadelab_unit_tests
   test_image.cpp
   test_metrics.cpp
   test_compare_cpu.cpp
+  test_timing.cpp
   test_auto_tessellation.cpp
   test_glsl.cpp
   test_flat_mesh.cpp
   test_back_faces.cpp
   test_optimize.cpp
   test_lod.cpp
-  test_bench.cpp)
+  test_probe.cpp
+  test_bench.cpp
+  test_framing.cpp)
 target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest_main)
 # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT, so only its first entry would
 # arrive: the test binaries set their own environment instead (gpu_test_env.cpp), and find their data
@@ -42,7 +45,8 @@ gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
 add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_detail.cpp test_bench_gpu.cpp
   test_device_limits.cpp test_metrics_pass.cpp oracle_check.cpp gpu_test_env.cpp)
-target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core GTest::gtest)
+# shadelab_view for the viewer's heat map on the CPU (view/heatmap.h), the oracle of its compute shader.
+target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core shadelab_view GTest::gtest)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each
 # process creates a Vulkan instance and device with the validation layer (0.2-0.4 s), which was over
 # three quarters of these tests' time when each of the 142 had a process of its own (59 s of CPU against

@@ -26,14 +26,15 @@ cli_test(huge_size 2 "--size 100000x100000" render --size 100000x100000)
 cli_test(too_large_target 2 "--size 16384x16384: its colour target needs 4096 MiB" render --size 16384x16384)
 cli_test(unknown_flag 2 "--fast" render --fast)
 cli_test(no_such_device 1 "--device 7: no such Vulkan device index (indices run from 0 to" render --device 7)
-# Once std::stoul's out_of_range, reported as an internal error.
+# An index past any integer type is no such device too, not an internal error.
 cli_test(device_index_overflow 1 "no such Vulkan device index" render --device 99999999999999999999)
+cli_test(version 0 "shadelab ${PROJECT_VERSION}" --version)
 cli_test(unknown_command 2 "rneder: unknown command (render, compare, view, bench)" rneder)
-# Both once said only "A subcommand is required".
+# Each says what is wrong, where CLI11 alone would say only "A subcommand is required".
 cli_test(option_before_command 2 "--frob: unknown option; options follow a command" --frob)
 cli_test(no_command 2 "a command is required: render, compare, view or bench")
 cli_test(unwritable_output 2 "cannot write PNG" render --size 16x16 --output /nonexistent-dir/x.png)
-# A write that fails after the open (a full disk): stb's writer ignored it, and this exited 0.
+# A write that fails after the open (a full disk) is the environment's: exit 1, naming the file and why.
 cli_test(output_disk_full 1 "/dev/full: cannot write PNG: No space left on device" render --size 16x16 --output /dev/full)
 
 add_test(NAME cli.threads_identical COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shadelab> ${OUT})
@@ -42,10 +43,14 @@ set_tests_properties(cli.threads_identical PROPERTIES ENVIRONMENT "${SHADELAB_TE
 add_test(NAME cli.compare_trimmed_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweep.sh $<TARGET_FILE:shadelab> ${OUT}/compare
          ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/variants/normalized_phong.frag)
 set_tests_properties(cli.compare_trimmed_sweep PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
+# Progress: a line per scene into a pipe, the bar on a terminal, nothing with --quiet.
+add_test(NAME cli.compare_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_progress.sh $<TARGET_FILE:shadelab> ${OUT}/compare-progress
+         ${CMAKE_SOURCE_DIR}/scenes/highlight.json ${CMAKE_SOURCE_DIR}/scenes/two_lights.json)
+set_tests_properties(cli.compare_progress PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli)
 cli_test(compare_broken_variant 2 "broken.frag:7:" compare --variant ${CMAKE_CURRENT_SOURCE_DIR}/data/variants/broken.frag --out ${OUT}/compare-broken)
 cli_test(compare_unknown_shading 2 "--shading toon" compare --shading toon --out ${OUT}/compare-bad)
 cli_test(compare_bad_shard 2 "--shard 2/2" compare --shard 2/2 --out ${OUT}/compare-bad)
-# A list of only commas once reached max_element of an empty vector, and crashed.
+# A list of only commas names no level: refused by name before anything is swept.
 cli_test(compare_no_levels 2 "--tessellations ,: no level given" compare --tessellations , --out ${OUT}/compare-bad)
 cli_test(compare_level_twice 2 "--tessellations 8: named twice" compare --tessellations 8,16,8 --out ${OUT}/compare-bad)
 cli_test(compare_variant_twice 2 "--shading/--variant phong: named twice" compare --shading flat,phong,phong --out ${OUT}/compare-bad)
@@ -60,6 +65,20 @@ cli_test(compare_bad_metrics 2 "--metrics fpga: expected gpu or cpu" compare --m
 cli_test(compare_merge_metrics 2 "--merge joins the shards' results as they are" compare --merge ${OUT}/compare-bad --metrics cpu --out ${OUT}/compare-bad)
 cli_test(compare_zero_target 2 "--target-error: must be a positive, finite RMSE" compare --target-error 0 --out ${OUT}/compare-bad)
 cli_test(compare_unmakeable_out 2 "/proc/no-such/images: cannot create folder" compare --out /proc/no-such)
+# An OBJ framed alone is never seen edge-on or from behind. Each square, 2 x 2, is framed face-on: its
+# bounding sphere's radius is sqrt 2, the eye sqrt 2 / sin 22.5 deg * 1.05 = 3.8802 from its centre, so
+# its half-side spans 32 / (3.8802 * tan 22.5 deg) = 19.910 pixels of 64, and pixel centres 12.5 to 51.5
+# fall inside: 40 x 40. Edge-on or from behind it would cover none.
+cli_test(obj_planar_face_on 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_x.obj --size 64x64 --stats --output ${OUT}/cli-planar-x.png)
+cli_test(obj_planar_back_face 0 "\"covered_pixels\": 1600" render ${CMAKE_CURRENT_SOURCE_DIR}/data/planar_back.obj --size 64x64 --stats --output ${OUT}/cli-planar-back.png)
+# A picture of the background alone: exit 0, with one warning line and covered_pixels 0.
+cli_test(nothing_covered_warns 0 "shadelab: warning: ${SCENES}/looks_away.json: no object covers any pixel of ${OUT}/cli-away.png"
+         render ${SCENES}/looks_away.json --size 32x32 --output ${OUT}/cli-away.png)
+cli_test(nothing_covered_stats 0 "\"covered_pixels\": 0" render ${SCENES}/looks_away.json --size 32x32 --stats --output ${OUT}/cli-away-stats.png)
+# Real models as a user loads them: every OBJ of Debian's assimp-testmodels, and glmark2-data's bunny,
+# renders with covered pixels or is refused with exit 2 in one line naming it (skipped without the package).
+add_test(NAME cli.obj_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/obj_corpus.sh $<TARGET_FILE:shadelab> ${OUT}/obj-corpus)
+set_tests_properties(cli.obj_corpus PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli SKIP_RETURN_CODE 77)
 cli_test(render_auto_tessellation 0 "\"triangles\": 1558" render ${SCENES}/auto_sphere.json --size 64x64 --stats --output ${OUT}/cli-auto.png)
 # shadelab bench: a few frames at small sizes, the table and the JSON keys; never a speed.
 add_test(NAME cli.bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:shadelab> ${OUT}/bench-smoke)
@@ -86,3 +105,24 @@ set_tests_properties(cli.doc_links PROPERTIES LABELS cli)
 # page's Options table, and every option the table or the synopsis names is in --help.
 add_test(NAME cli.doc_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_options.py $<TARGET_FILE:shadelab> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.doc_options PROPERTIES LABELS cli)
+# Every #include in src/ and shaders/ runs down the layers (util and shaders; scene, mesh and image; gpu;
+# render; shading, compare, bench and view; app) or stays in its own; and the check refuses a gpu header
+# that includes one of render.
+add_test(NAME cli.include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.include_layers_refuses COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/data/layers)
+set_tests_properties(cli.include_layers cli.include_layers_refuses PROPERTIES LABELS cli)
+set_tests_properties(cli.include_layers_refuses PROPERTIES
+                     PASS_REGULAR_EXPRESSION "src/gpu/up.h:3: #include \"render/down.h\" runs up the layers, from gpu to render")
+# The bash completion that the build made from --help offers each command, each command's options and
+# their values.
+add_test(NAME cli.bash_completion COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bash_completion.py
+         $<TARGET_FILE:shadelab> ${CMAKE_BINARY_DIR}/shadelab.bash ${OUT}/bash-completion)
+# `cmake --install` into a temporary prefix: the binary, the chart scripts, the completion and the man page.
+if(HELP2MAN)
+  set(man_page ON)
+else()
+  set(man_page OFF)
+endif()
+add_test(NAME cli.install COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py
+         ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_VERSION} ${man_page})
+set_tests_properties(cli.bash_completion cli.install PROPERTIES LABELS cli)

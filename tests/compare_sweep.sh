@@ -78,7 +78,7 @@ obj="$(dirname "$0")/data/icosphere.obj"
 "$shadelab" compare "$obj" --shading gouraud,phong --details 1,1/4 --size 64x64 --frames 1 --sweep-light 4 --quiet --no-charts \
   --out "$out/mesh" >"$out.log" 2>&1 || { cat "$out.log"; fail "mesh sweep exited $?"; }
 [ $(($(wc -l <"$out/mesh/results.csv") - 1)) = 4 ] || fail "expected 4 rows (2 variants x 2 details)"
-grep -q "^icosphere,phong,,1,0,320,.*,0,999.000,0,0,0,0,0,0.0000,0,[0-9]*,[0-9]*,[0-9]*,phong as authored,0$" "$out/mesh/results.csv" ||
+grep -q "^icosphere,phong,,1,0,320,.*,0,999.000,0,0,0,0,0,0.0000,0,[0-9]*,[0-9]*,[0-9]*,phong as authored,0,[0-9.]*,[0-9.]*,[0-9]*$" "$out/mesh/results.csv" ||
   fail "phong at detail 1 is not its own reference: $(grep '^icosphere,phong,,1,' "$out/mesh/results.csv")"
 grep -q "^icosphere,gouraud,,0.25,[0-9.]*,80," "$out/mesh/results.csv" || fail "no row at detail 1/4 of 80 triangles"
 ls "$out/mesh/images" | grep -q "^icosphere-gouraud-d0.25-heat.png$" || fail "no heat map at detail 1/4"

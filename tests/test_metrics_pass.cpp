@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/view_heatmap.h"
+#include "view/heatmap.h"
 #include "gpu/metrics_pass.h"
 #include "gpu_test_env.h"
 #include "oracle_check.h"

@@ -23,7 +23,8 @@ figures() {
 doc = json.load(open(sys.argv[1]))
 assert doc["metrics"] == "gpu" and len(doc["rows"]) == 14, "not the sweep asked for"
 for r in doc["rows"]:
-    del r["wall_ms"], r["gpu_ms"]
+    for timed in ("wall_ms", "wall_ms_p10", "wall_ms_p90", "gpu_ms", "timed_frames"):
+        del r[timed]
 print(json.dumps([doc["rows"], doc["stability"]], sort_keys=True, indent=0))' "$1"
 }
 figures "$out/threads1-compare/results.json" >"$out/threads1-figures.json"

@@ -1,24 +1,28 @@
 #include "app/compare_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
-#include "app/render_command.h"
-#include "app/tool_script.h"
+#include <unistd.h>
+
 #include "compare/results.h"
+#include "gpu/glsl_compiler.h"
 #include "gpu/metrics_pass.h"
 #include "mesh/lod.h"
-#include "gpu/glsl_compiler.h"
 #include "util/error.h"
 #include "util/files.h"
 #include "util/scope.h"
+#include "util/size.h"
 #include "util/split.h"
+#include "util/tool_script.h"
 
 namespace shadelab {
 
@@ -29,7 +33,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--tessellations", a.tessellations, "Comma-separated levels for primitives (default 8,16,32,64,128,256)");
     cmd->add_option("--details", a.details, "Comma-separated shares of the authored triangles for meshes from files (default 1,1/2,...,1/64)");
     cmd->add_option("--size", a.size, "Image size WxH")->capture_default_str();
-    cmd->add_option("--frames", a.frames, "Timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
+    cmd->add_option("--frames", a.frames, "Least timed frames per configuration, after one warm-up")->check(CLI::Range(1, 10000))->capture_default_str();
     cmd->add_option("--out", a.out, "Output folder")->capture_default_str();
     cmd->add_option("--target-error", a.target_error, "RMSE target (linear) for the recommendation")->capture_default_str();
     cmd->add_option("--sweep-light", a.sweep_light, "Light-arc steps for the stability sweep (0: none)")->check(CLI::Range(0, 100000))->capture_default_str();
@@ -38,7 +42,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
     cmd->add_option("--merge", a.merge, "Join the results of these shard folders into --out")->expected(1, -1);
     cmd->add_option("--metrics", a.metrics, "Where the errors, heat maps and highlights are computed: gpu (a compute pass) or cpu")
         ->capture_default_str();
-    cmd->add_flag("--quiet", a.quiet, "No progress bar");
+    cmd->add_flag("--quiet", a.quiet, "No progress (a bar on a terminal, a line per scene elsewhere)");
     cmd->add_flag("--no-charts", a.no_charts, "Skip the charts and the HTML report");
     cmd->add_option("--device", a.device, "Vulkan device: an index or part of its name");
 }
@@ -111,10 +115,12 @@ std::vector<double> parse_details(const std::string& text) {
         double v = 0;
         char* end = nullptr;
         const size_t slash = item.find('/');
+        std::string num, den;  // declared here: `end` points into them until the check below
         if (slash == std::string::npos) {
             v = std::strtod(item.c_str(), &end);
         } else {
-            const std::string num = item.substr(0, slash), den = item.substr(slash + 1);
+            num = item.substr(0, slash);
+            den = item.substr(slash + 1);
             const long n = std::strtol(num.c_str(), &end, 10);
             if (*end == 0 && !num.empty()) {
                 const long d = std::strtol(den.c_str(), &end, 10);
@@ -137,13 +143,35 @@ void parse_shard(const std::string& text, int& index, int& count) {
         throw InputError("--shard " + text + ": expected i/n with 0 <= i < n");
 }
 
-void progress(bool quiet, size_t done, size_t total, const std::string& label) {
-    if (quiet) return;
-    const int width = 30;
-    const int filled = total ? int(width * done / total) : width;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(size_t(filled), '#').c_str(),
-                 std::string(size_t(width - filled), '.').c_str(), done, total, label.c_str());
-    if (done == total) std::fprintf(stderr, "\n");
+// Progress on stderr, unless --quiet. On a terminal, one bar redrawn in place with '\r'. Anywhere else (a
+// pipe, a file, a CI log), where each redraw would only lengthen one line, a line for each group of
+// configurations (a scene, the light arc) as its last one finishes.
+struct Progress {
+    bool quiet = false;
+    size_t total = 0;
+    bool terminal = isatty(STDERR_FILENO) == 1;
+    std::string group;                 // the group under way
+    std::chrono::steady_clock::time_point began;  // when it began
+};
+
+// Called before each configuration, `done` of the total finished, with the group it belongs to and
+// its label; and once at the end, with an empty group and "done".
+void progress(Progress& p, size_t done, const std::string& group, const std::string& label) {
+    if (p.quiet) return;
+    if (p.terminal) {
+        const int width = 30;
+        const int filled = p.total ? int(width * done / p.total) : width;
+        std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(size_t(filled), '#').c_str(),
+                     std::string(size_t(width - filled), '.').c_str(), done, p.total, label.c_str());
+        if (done == p.total) std::fprintf(stderr, "\n");
+    } else if (group != p.group) {
+        const auto now = std::chrono::steady_clock::now();
+        if (!p.group.empty())
+            std::fprintf(stderr, "shadelab: [%zu/%zu] %s done in %.1f s\n", done, p.total, p.group.c_str(),
+                         std::chrono::duration<double>(now - p.began).count());
+        p.group = group;
+        p.began = now;
+    }
     std::fflush(stderr);
 }
 
@@ -162,21 +190,18 @@ void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, 
     if (charts) draw_charts(out);
 }
 
-// "tessellation 16", "detail 1/4" or both, as the row has them.
-std::string row_level(const Row& r) {
-    std::string out = r.tessellation ? "tessellation " + std::to_string(r.tessellation) : "";
-    if (r.detail != 0) out += (out.empty() ? "" : ", ") + std::string("detail ") + share_text(r.detail);
-    return out;
-}
 
 void print_recommendation(const std::vector<Row>& rows, double target) {
     std::printf("cheapest configuration with RMSE <= %g:\n", target);
     for (const Recommendation& r : recommend(rows, target)) {
-        if (r.row)
-            std::printf("  %-16s %s at %s (RMSE %.5f, %.3f ms/frame, %llu triangles)\n", r.scene.c_str(), r.row->shading.c_str(),
-                        row_level(*r.row).c_str(), r.row->error.rmse, r.row->wall_ms, (unsigned long long)r.row->triangles);
-        else
+        if (r.row) {
+            std::printf("  %-16s %s at %s (RMSE %.5f, %.3f ms/frame, %.3f at the 10th percentile, %llu triangles)\n", r.scene.c_str(),
+                        r.row->shading.c_str(), level_text(*r.row).c_str(), r.row->error.rmse, r.row->wall_ms, r.row->wall_ms_p10,
+                        (unsigned long long)r.row->triangles);
+            std::printf("  %-16s %s\n", "", r.reason.c_str());
+        } else {
             std::printf("  %-16s none of the swept configurations meets the target\n", r.scene.c_str());
+        }
     }
     // For meshes from files, the level of detail each variant needs: the question their axis answers.
     bool header = false;
@@ -286,10 +311,12 @@ int run_merge(const CompareArgs& a) {
             const Row& r = rows.back();
             const auto [it, added] = source.emplace(std::make_tuple(r.scene, r.shading, r.tessellation, r.detail), file.string());
             if (!added)
-                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at " + row_level(r) + " is also in " + it->second +
+                throw InputError(file.string() + ": " + r.scene + " " + r.shading + " at " + level_text(r) + " is also in " + it->second +
                                  " (a shard named twice?)");
             all_rows.push_back(j);
-            all_rows.back()["nonfinite_pixels"] = r.error.nonfinite;  // a row from before the count gets its 0
+            // A row from before the count gets its 0, and one from before the spread its median for both ends.
+            const nlohmann::json read = row_json(r);
+            for (const char* key : {"nonfinite_pixels", "wall_ms_p10", "wall_ms_p90", "timed_frames"}) all_rows.back()[key] = read[key];
         }
         if (std::filesystem::exists(std::filesystem::path(dir) / "images") && std::filesystem::path(dir) != out)
             std::filesystem::copy(std::filesystem::path(dir) / "images", out / "images",
@@ -332,7 +359,7 @@ int run_compare(const CompareArgs& a) {
     if (!a.merge.empty()) return run_merge(a);
     SweepSettings settings;
     parse_size(a.size, settings.width, settings.height);
-    settings.frames = a.frames;
+    settings.timing.min_frames = a.frames;
     const std::vector<Variant> variants = parse_variants(a);
     const std::vector<int> levels = parse_levels(a.tessellations);
     const std::vector<double> details = parse_details(a.details);
@@ -398,13 +425,16 @@ int run_compare(const CompareArgs& a) {
         settings.metrics = pass.layout ? &pass : nullptr;
         metrics = settings.metrics ? "gpu" : "cpu";
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
-        const size_t total = mine.size() + (stability ? 1 : 0);
+        std::set<size_t> timed;  // the scenes with a configuration here: each is timed, after its accuracy, as one more step
+        for (const Config& c : mine) timed.insert(c.scene);
+        const size_t total = mine.size() + timed.size() + (stability ? 1 : 0);
         size_t done = 0;
+        Progress shown{a.quiet, total};
         for (const Config& c : mine) {
             const SweepScene& scene = scenes[c.scene];
             const Variant& variant = variants[c.variant];
             const std::string label = scene.name + " " + variant.name + " " + level_stem(scene, c.level);
-            progress(a.quiet, done, total, label);
+            progress(shown, done, scene.name, label);
             const std::string model = variant.shading == Shading::BlinnPhong ? "blinn-phong" : "phong";
             auto it = cache.find({c.scene, model});
             if (it == cache.end()) {
@@ -426,11 +456,23 @@ int run_compare(const CompareArgs& a) {
             rows.push_back(std::move(row));
             ++done;
         }
+        // Speed: each scene's configurations timed together (time_together), rows[i] being mine[i]'s.
+        for (size_t s : timed) {
+            std::vector<TimingJob> jobs;
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) jobs.push_back({&scenes[s], &variants[mine[i].variant], mine[i].level, &rows[i]});
+            progress(shown, done, "timing " + scenes[s].name, "timing " + scenes[s].name);
+            time_together(ctx, jobs, settings);
+            for (size_t i = 0; i < mine.size(); ++i)
+                if (mine[i].scene == s) row_docs[i].update(row_json(rows[i]));
+            ++done;
+        }
         if (stability) {
             // The scene where popping shows: the built-in highlight sphere, else the first one given.
             const SweepScene& scene = scenes.front();
             const Level level = arc_level(scene, scene_levels.front());
-            progress(a.quiet, done, total, "light arc " + scene.name + " " + level_stem(scene, level));
+            const std::string arc = "light arc " + scene.name + " " + level_stem(scene, level);
+            progress(shown, done, arc, arc);
             for (const StabilitySeries& s : light_sweep(ctx, scene, variants, level, a.sweep_light, 120.0, settings)) {
                 nlohmann::json j = stability_json(s);
                 j["scene"] = scene.name;
@@ -440,7 +482,7 @@ int run_compare(const CompareArgs& a) {
             }
             ++done;
         }
-        progress(a.quiet, done, total, "done");
+        progress(shown, done, "", "done");
     }
 
     // What the sweep was, for --merge to hold its shards to: each scene's source and each variant's name.
@@ -450,7 +492,8 @@ int run_compare(const CompareArgs& a) {
     nlohmann::json doc = {{"device", device},
                           {"width", settings.width},
                           {"height", settings.height},
-                          {"frames", settings.frames},
+                          {"frames", settings.timing.min_frames},
+                          {"timing", timing_json(settings.timing)},
                           {"metrics", metrics},
                           {"tessellations", levels},
                           {"details", details},

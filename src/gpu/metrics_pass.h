@@ -63,7 +63,7 @@ struct MetricsJob {
 // in flight: its descriptor set is rewritten.
 void record_metrics(const Context& ctx, VkCommandBuffer cmd, MetricsPass& pass, const MetricsJob& job);
 
-// The viewer's heat map (difference_heatmap in app/view_heatmap.h): each pixel's error of `image`
+// The viewer's heat map (difference_heatmap in view/heatmap.h): each pixel's error of `image`
 // against `reference`, colour only, coloured by the viewer's scale with `range` at its top, into
 // pass.heat, left in TRANSFER_SRC_OPTIMAL for a blit; and the largest error, for read_largest_error
 // once the submission has finished. The frames as for record_metrics, without IDs.

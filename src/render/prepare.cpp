@@ -2,8 +2,6 @@
 
 #include <cctype>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "mesh/bounds.h"
 #include "mesh/lod.h"
 #include "mesh/normals.h"
@@ -78,28 +76,6 @@ std::vector<std::shared_ptr<const LodChain>> chains_of(const PreparedScene& scen
     return out;
 }
 
-glm::dmat4 model_matrix(const Object& o) {
-    glm::dmat4 m = glm::translate(glm::dmat4(1.0), o.translate);
-    m = glm::rotate(m, glm::radians(o.rotate.z), glm::dvec3(0, 0, 1));
-    m = glm::rotate(m, glm::radians(o.rotate.y), glm::dvec3(0, 1, 0));
-    m = glm::rotate(m, glm::radians(o.rotate.x), glm::dvec3(1, 0, 0));
-    return glm::scale(m, o.scale);
-}
-
-glm::dmat3 normal_matrix(const glm::dmat4& model) {
-    return glm::transpose(glm::inverse(glm::dmat3(model)));
-}
-
-glm::dmat4 view_matrix(const Camera& c) {
-    return glm::lookAt(c.eye, c.target, c.up);
-}
-
-glm::dmat4 projection_matrix(const Camera& c, double aspect) {
-    glm::dmat4 p = glm::perspective(glm::radians(c.fov_y), aspect, c.near, c.far);
-    p[1][1] = -p[1][1];  // Vulkan's framebuffer Y points down
-    return p;
-}
-
 PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
     PreparedScene out;
     out.scene = scene;
@@ -118,8 +94,7 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
             throw InputError(options.source + ": objects[" + std::to_string(out.objects.size()) + "].mesh.file: " + e.what());
         }
         // Each mesh is held to kMaxMeshVertices where it is built; the scene is held to it in all, checked
-        // as it grows: a 4 MB file of 300,000 default spheres asked for 600M vertices and was killed at
-        // 13 GB, still growing.
+        // as it grows, so that a small file of many objects is refused before its meshes fill the memory.
         vertices += double(p.mesh.positions.size());
         if (vertices > options.max_vertices)
             throw InputError((options.source.empty() ? "" : options.source + ": ") + "objects[" + std::to_string(out.objects.size()) +
@@ -143,6 +118,41 @@ PreparedScene prepare_scene(const Scene& scene, const PrepareOptions& options) {
 } // namespace shadelab
 
 namespace shadelab {
+namespace {
+
+// Where an OBJ framed alone is seen from: the unit vector from its centre towards the eye, and the
+// camera's up.
+struct View {
+    glm::dvec3 toward_eye;
+    glm::dvec3 up;
+};
+
+// A view sees, of each face, its area projected along the view, if the face's winding faces the eye
+// (back faces are culled): of a face with area vector a (its normal times its area), max(0, a . d) from
+// direction d. The view from +Z (down -Z) is kept unless it sees less than kLeastShareSeen of what the
+// best of the six axis directions sees, as a model seen edge-on or from behind does; then the best is
+// taken, the first of equals in the order +Z, -Z, +X, -X, +Y, -Y. Up is +Y, except seen along Y,
+// where it is -Z from above and +Z from below (so +X is to the right either way).
+constexpr double kLeastShareSeen = 0.1;
+
+View choose_view(const Mesh& mesh) {
+    glm::dvec3 seen_from_plus(0), seen_from_minus(0);  // per axis
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const glm::dvec3 a(mesh.positions[mesh.indices[i]]), b(mesh.positions[mesh.indices[i + 1]]), c(mesh.positions[mesh.indices[i + 2]]);
+        const glm::dvec3 area = 0.5 * glm::cross(b - a, c - a);
+        seen_from_plus += glm::max(area, 0.0);
+        seen_from_minus -= glm::min(area, 0.0);
+    }
+    const View views[] = {{{0, 0, 1}, {0, 1, 0}},  {{0, 0, -1}, {0, 1, 0}}, {{1, 0, 0}, {0, 1, 0}},
+                          {{-1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 0, -1}}, {{0, -1, 0}, {0, 0, 1}}};
+    const double seen[] = {seen_from_plus.z, seen_from_minus.z, seen_from_plus.x, seen_from_minus.x, seen_from_plus.y, seen_from_minus.y};
+    size_t best = 0;
+    for (size_t i = 1; i < 6; ++i)
+        if (seen[i] > seen[best]) best = i;
+    return seen[0] < kLeastShareSeen * seen[best] ? views[best] : views[0];
+}
+
+} // namespace
 
 PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions& options) {
     Scene scene;
@@ -153,17 +163,10 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
     scene.objects.push_back(object);
     PreparedScene prepared = prepare_scene(scene, options);
 
-    // Bounding sphere: the box's centre and the farthest vertex from it.
     const Mesh& mesh = prepared.objects[0].mesh;
-    glm::dvec3 lo(mesh.positions[0]), hi(mesh.positions[0]);
-    for (const glm::vec3& p : mesh.positions) {
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
-    }
-    const glm::dvec3 center = 0.5 * (lo + hi);
-    double radius = 0;
-    for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(glm::dvec3(p) - center));
-    if (radius <= 0) radius = 1;
+    const BoundingSphere bounds = bounding_sphere(mesh);
+    const glm::dvec3 center = bounds.center;
+    const double radius = bounds.radius > 0 ? bounds.radius : 1.0;
     // The framed scene keeps to the scene reader's bounds on lengths (1e-6 to 1e6): the camera and light
     // sit a few radii out, and the shader's float lengths of a mesh 1e-20 across underflowed to 0 (ambient
     // light only, or black), of one 1e20 across overflowed.
@@ -172,12 +175,15 @@ PreparedScene prepare_obj(const std::filesystem::path& obj, const PrepareOptions
                          ", outside 1e-6 to 1e6, so it cannot be framed alone: give it a scale in a scene file");
 
     Camera& cam = prepared.scene.camera;
+    const View view = choose_view(mesh);
     const double distance = radius / std::sin(glm::radians(cam.fov_y) / 2.0) * 1.05;
     cam.target = center;
-    cam.eye = center + glm::dvec3(0, 0, distance);
+    cam.eye = center + distance * view.toward_eye;
+    cam.up = view.up;
     cam.near = std::max(distance - 2.0 * radius, distance * 1e-3);
     cam.far = distance + 2.0 * radius;
-    prepared.scene.lights[0].position = cam.eye + glm::dvec3(radius, radius, 0);
+    const glm::dvec3 right = glm::cross(-view.toward_eye, view.up);
+    prepared.scene.lights[0].position = cam.eye + radius * (right + view.up);
     return prepared;
 }
 

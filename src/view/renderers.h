@@ -3,10 +3,10 @@
 #pragma once
 #include <map>
 
-#include "app/view_reload.h"
-#include "app/view_ui.h"
 #include "gpu/metrics_pass.h"
 #include "render/renderer.h"
+#include "view/reload.h"
+#include "view/ui.h"
 
 namespace shadelab {
 
@@ -15,7 +15,7 @@ struct ViewRenderers {
     Renderer right;                             // split view only
     VkPipeline edges_left = VK_NULL_HANDLE;     // show edges only: gpu/edges.h, per vertex layout
     VkPipeline edges_right = VK_NULL_HANDLE;
-    Renderer reference;                         // heat map only: Phong, fine (view_heatmap.h)
+    Renderer reference;                         // heat map only: Phong, fine (view/heatmap.h)
     MetricsPass heat;                           // heat map only: record_heat_map's pass, the window's size
 };
 
