@@ -9,6 +9,7 @@
 #include "compare/sweep.h"
 #include "gpu/metrics_pass.h"
 #include "gpu_test_env.h"
+#include "mesh/lod.h"
 #include "render/auto_tessellation.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -229,11 +230,12 @@ TEST_F(CompareTest, MeshFromAFileIsSweptOnItsLevelOfDetailAgainstTheMeshAsAuthor
     }
 }
 
-// The metrics pass against the CPU, its oracle, on compare's default sweep trimmed to two levels: every
-// built-in scene and variant, at tessellations 8 and 64 (meshes from files at details 1/4 and 1, where
-// Phong is its own reference, error 0), and the light arc. Counts equal exactly, sums to 1e-6, p99 in
-// the same histogram bin, the highlight within 1e-6 and 0.01 px, the saved heat map within one step of
-// 255 (the device's rounding to 8 bits).
+// The metrics pass against the CPU, its oracle, on compare's default sweep at 128x128 (a quarter of its
+// pixels): every built-in scene and variant at every default level (tessellations 8 to 256, meshes from
+// files at details 1 to 1/64, where Phong at 1 is its own reference, error 0), and the default light
+// arc, 90 steps of every variant at tessellation 16. Counts equal exactly, sums to 1e-6, p99 in the
+// same histogram bin, the highlight within 1e-6 and 0.01 px, the saved heat map within one step of 255
+// (the device's rounding to 8 bits).
 TEST_F(CompareTest, TheMetricsPassMatchesTheCpuOnTheDefaultSweep) {
     const SweepSettings cpu = settings();
     SweepSettings gpu = settings();
@@ -250,7 +252,7 @@ TEST_F(CompareTest, TheMetricsPassMatchesTheCpuOnTheDefaultSweep) {
             const auto& [ref_cpu, ref_gpu] = references[model];
             EXPECT_NEAR(ref_gpu.shot.highlight.peak, ref_cpu.shot.highlight.peak, 1e-6) << scene.name;
             EXPECT_LT(glm::length(ref_gpu.shot.highlight.centroid - ref_cpu.shot.highlight.centroid), 0.01) << scene.name;
-            for (const Level& level : sweep_levels(scene, {8, 64}, {0.25, 1.0})) {
+            for (const Level& level : sweep_levels(scene, geometric_levels(8, 256, 6), default_detail_shares())) {
                 const std::string name = scene.name + " " + to_string(s) + " " + level_text(scene, level);
                 SCOPED_TRACE(name);
                 Shot shot_cpu, shot_gpu;
@@ -280,11 +282,12 @@ TEST_F(CompareTest, TheMetricsPassMatchesTheCpuOnTheDefaultSweep) {
             }
         }
     }
-    EXPECT_EQ(rows, 7u * 4 * 2);
+    EXPECT_EQ(rows, 172u);  // as many as the rows of the default sweep's results.csv
     // The light arc, each step's highlight.
-    const std::vector<Variant> variants = {variant(Shading::Gouraud), variant(Shading::Phong)};
-    const auto arc_cpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 12, 120.0, cpu);
-    const auto arc_gpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 12, 120.0, gpu);
+    const std::vector<Variant> variants = {variant(Shading::Flat), variant(Shading::Gouraud), variant(Shading::Phong),
+                                           variant(Shading::BlinnPhong)};
+    const auto arc_cpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 90, 120.0, cpu);
+    const auto arc_gpu = light_sweep(test::gpu(), builtin("highlight"), variants, {16}, 90, 120.0, gpu);
     ASSERT_EQ(arc_gpu.size(), arc_cpu.size());
     for (size_t i = 0; i < arc_cpu.size(); ++i)
         for (size_t k = 0; k < arc_cpu[i].peak.size(); ++k) {
