@@ -25,8 +25,8 @@ grep -q '"metrics": "gpu"' "$out/full/results.json" || fail "the metrics pass di
 # The CPU's metrics, the pass's oracle, still run the whole sweep, and agree on its counts.
 "$shadelab" compare "$scene" $common --target-error 0.05 --metrics cpu --no-charts --out "$out/cpu" >"$out.log" 2>&1 || { cat "$out.log"; fail "cpu sweep exited $?"; }
 grep -q '"metrics": "cpu"' "$out/cpu/results.json" || fail "--metrics cpu did not measure on the CPU"
-[ "$(cut -d, -f1-3,19,20,24 "$out/full/results.csv")" = "$(cut -d, -f1-3,19,20,24 "$out/cpu/results.csv")" ] ||
-  fail "the GPU's and the CPU's coverage counts differ: $(cut -d, -f1-3,19,20,24 "$out/full/results.csv" "$out/cpu/results.csv")"
+[ "$(cut -d, -f1-3,15,16,19,20,24 "$out/full/results.csv")" = "$(cut -d, -f1-3,15,16,19,20,24 "$out/cpu/results.csv")" ] ||
+  fail "the GPU's and the CPU's counts differ: $(cut -d, -f1-3,15,16,19,20,24 "$out/full/results.csv" "$out/cpu/results.csv")"
 ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 # Shards: 0/2 and 1/2 together hold every row, and --merge joins them.
 "$shadelab" compare "$scene" $common --shard 0/2 --out "$out/s0" --no-charts >/dev/null || fail "shard 0"
