@@ -38,7 +38,8 @@ shadelab_add_shaders(shadelab_shaders
     gouraud.vert gouraud.frag gouraud.frag:WRITE_ID gouraud.vert:PROBE gouraud.frag:PROBE
     phong.vert phong.frag phong.frag:WRITE_ID phong.frag:PROBE
     reference.vert reference.frag reference.frag:WRITE_ID
-    edges.vert edges.frag)  # the viewer's wireframe overlay
+    edges.vert edges.frag  # the viewer's wireframe overlay
+    metrics_error.comp metrics_peak.comp metrics_centroid.comp metrics_reduce.comp view_heat_map.comp)  # src/gpu/metrics_pass.h
 
 # What reads user input (scene files, meshes), apart from the GPU, so that the fuzzers link only this.
 add_library(shadelab_input STATIC
@@ -84,6 +85,7 @@ add_library(shadelab_core STATIC
   src/gpu/glsl_compiler.cpp
   src/gpu/glsl_child.cpp
   src/gpu/shader_source.cpp
+  src/gpu/metrics_pass.cpp
   src/mesh/back_faces.cpp
   src/render/renderer.cpp
   src/render/gpu_probe.cpp

@@ -14,7 +14,7 @@ LAYERS = [["util", "shaders"], ["scene", "mesh", "image"], ["gpu"], ["render"],
           ["shading", "compare", "bench", "view"], ["app"]]
 RANK = {folder: rank for rank, folders in enumerate(LAYERS) for folder in folders}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
-SOURCES = (".h", ".hpp", ".cpp", ".glsl", ".vert", ".frag")
+SOURCES = (".h", ".hpp", ".cpp", ".glsl", ".vert", ".frag", ".comp")
 
 
 def layers_text():

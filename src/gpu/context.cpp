@@ -193,6 +193,7 @@ Context create_context(const ContextOptions& options) {
         ctx.has_primitive_id = supported.geometryShader;
         ctx.has_statistics = supported.pipelineStatisticsQuery;
         ctx.has_probe = supported.geometryShader && supported.fragmentStoresAndAtomics && supported.vertexPipelineStoresAndAtomics;
+        ctx.has_metrics_features = supported.shaderFloat64 && supported.shaderStorageImageExtendedFormats;
 
         VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
         v13.dynamicRendering = VK_TRUE;
@@ -204,6 +205,8 @@ Context create_context(const ContextOptions& options) {
         features.features.fillModeNonSolid = supported.fillModeNonSolid;
         features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
         features.features.vertexPipelineStoresAndAtomics = supported.vertexPipelineStoresAndAtomics;
+        features.features.shaderFloat64 = ctx.has_metrics_features;
+        features.features.shaderStorageImageExtendedFormats = ctx.has_metrics_features;
 
         float priority = 1.0f;
         VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

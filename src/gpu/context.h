@@ -33,6 +33,9 @@ struct Context {
     // fragmentStoresAndAtomics and vertexPipelineStoresAndAtomics: the lighting probe's shaders write a
     // storage buffer (shaders/probe.glsl), and it needs has_primitive_id too.
     bool has_probe = false;
+    // shaderFloat64 and shaderStorageImageExtendedFormats (rg32ui), which the metrics pass needs
+    // (gpu/metrics_pass.h): enabled where the device has both.
+    bool has_metrics_features = false;
 };
 
 // Throws EnvironmentError with one clear line if there is no Vulkan, no suitable device, or no such device.
