@@ -53,6 +53,10 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
                       VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
                       VkAccessFlags2 dst_access);
 
+// A global memory barrier: src_stage's src_access writes made visible to dst_stage's dst_access.
+void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                    VkAccessFlags2 dst_access);
+
 // Makes the transfers recorded so far (copies into host-visible buffers) visible to the host once
 // the submission's fence has signalled.
 void transfer_to_host_barrier(VkCommandBuffer cmd);
