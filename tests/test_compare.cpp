@@ -97,9 +97,10 @@ TEST_F(CompareTest, RecommendationMeetsItsTarget) {
     ASSERT_EQ(recs.size(), 1u);
     ASSERT_TRUE(recs[0].row.has_value());
     EXPECT_LE(recs[0].row->error.rmse, target);
-    // Within the timing noise of the fastest row that meets the target.
+    // Within the timing noise of the cheapest row that meets the target, by the cost the
+    // recommendation ranks on (wall_ms_p10: results.h), not the median, which may order them otherwise.
     for (const Row& r : rows)
-        if (r.error.rmse <= target) EXPECT_LE(recs[0].row->wall_ms, r.wall_ms * (1 + kTimingNoise));
+        if (r.error.rmse <= target) EXPECT_LE(recs[0].row->wall_ms_p10, r.wall_ms_p10 * (1 + kTimingNoise));
 }
 
 TEST_F(CompareTest, LightArcShowsGouraudPoppingAndPhongSteady) {
