@@ -94,11 +94,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             const shadelab::PreparedObject& p = prepared.objects[k];
             const shadelab::Mesh& m = p.mesh;
             // The level drawn is what its choice says: a share in (0, 1], the triangles drawn, no more
-            // than the file's, and finite errors, none at the mesh as authored.
+            // than the file's, and errors that are never NaN, none at the mesh as authored. Its error in
+            // pixels is infinite only for a simplified level seen from inside its bounding sphere (a
+            // fixed share: "auto" draws the mesh in full there), where no projection bounds it.
             if (scene.objects[k].mesh.primitive == shadelab::Primitive::File) {
                 const shadelab::DetailChoice& d = p.detail;
                 if (!(d.share > 0 && d.share <= 1) || d.triangles != m.triangle_count() || d.triangles > d.authored_triangles) __builtin_trap();
-                if (!(std::isfinite(d.error) && d.error >= 0 && std::isfinite(d.error_px) && d.error_px >= 0)) __builtin_trap();
+                if (!(std::isfinite(d.error) && d.error >= 0 && d.error_px >= 0)) __builtin_trap();
+                if (std::isinf(d.error_px) && (scene.objects[k].mesh.auto_detail || d.share == 1)) __builtin_trap();
                 if (d.share == 1 && (d.error != 0 || d.triangles != d.authored_triangles)) __builtin_trap();
                 if (!scene.objects[k].mesh.auto_detail && scene.objects[k].mesh.detail >= 1 && d.share != 1) __builtin_trap();
             }
