@@ -2,6 +2,8 @@
 // little of it, edge-on or from behind; then from the axis direction that sees most of its faces.
 #include <gtest/gtest.h>
 
+#include "temp_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,23 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A folder of its own for the files a test writes, removed at the end.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string name = (fs::temp_directory_path() / "shadelab-framing-XXXXXX").string();
-        if (!mkdtemp(name.data())) ADD_FAILURE() << "mkdtemp failed";
-        path = name;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    fs::path write(const std::string& file, const std::string& text) const {
-        std::ofstream(path / file) << text;
-        return path / file;
-    }
-};
+using test::TempDir;
 
 // Where the eye is, seen from the target: a unit vector.
 glm::dvec3 eye_direction(const Camera& c) {
