@@ -6,6 +6,14 @@ set -u
 shadelab=$1; out=$2; scene=$3; variant=$4
 rm -rf "$out"
 fail() { echo "FAIL: $*"; exit 1; }
+# columns CSV NAME...: the named columns of each row, header first, found by name in the header.
+columns() {
+  file=$1; shift
+  awk -F, -v names="$*" 'NR == 1 { n = split(names, want, " ")
+      for (i = 1; i <= n; i++) { for (c = 1; c <= NF; c++) if ($c == want[i]) at[i] = c
+        if (!at[i]) { print "no column " want[i] > "/dev/stderr"; exit 1 } } }
+    { line = $at[1]; for (i = 2; i <= n; i++) line = line "," $at[i]; print line }' "$file"
+}
 common="--shading gouraud,phong --variant $variant --tessellations 8,16 --size 64x64 --frames 1 --sweep-light 6 --quiet"
 "$shadelab" compare "$scene" $common --target-error 0.05 --out "$out/full" >"$out.log" 2>&1 || { cat "$out.log"; fail "sweep exited $?"; }
 grep -q "cheapest configuration with RMSE <= 0.05" "$out.log" || fail "no recommendation printed"
@@ -25,8 +33,9 @@ grep -q '"metrics": "gpu"' "$out/full/results.json" || fail "the metrics pass di
 # The CPU's metrics, the pass's oracle, still run the whole sweep, and agree on its counts.
 "$shadelab" compare "$scene" $common --target-error 0.05 --metrics cpu --no-charts --out "$out/cpu" >"$out.log" 2>&1 || { cat "$out.log"; fail "cpu sweep exited $?"; }
 grep -q '"metrics": "cpu"' "$out/cpu/results.json" || fail "--metrics cpu did not measure on the CPU"
-[ "$(cut -d, -f1-3,15,16,19,20,24 "$out/full/results.csv")" = "$(cut -d, -f1-3,15,16,19,20,24 "$out/cpu/results.csv")" ] ||
-  fail "the GPU's and the CPU's counts differ: $(cut -d, -f1-3,15,16,19,20,24 "$out/full/results.csv" "$out/cpu/results.csv")"
+counts="scene shading tessellation over_2 over_8 coverage_mismatch compared_pixels nonfinite_pixels"
+gpu_counts=$(columns "$out/full/results.csv" $counts) && cpu_counts=$(columns "$out/cpu/results.csv" $counts) || fail "CSV columns"
+[ "$gpu_counts" = "$cpu_counts" ] || fail "the GPU's and the CPU's counts differ: $gpu_counts against $cpu_counts"
 ls "$out/full/images" | grep -q "gouraud-t8-heat.png" || fail "no heat map"
 # Shards: 0/2 and 1/2 together hold every row, and --merge joins them.
 "$shadelab" compare "$scene" $common --shard 0/2 --out "$out/s0" --no-charts >/dev/null || fail "shard 0"
@@ -62,8 +71,9 @@ mkdir -p "$out/no-rows"; echo '{"rows": []}' >"$out/no-rows/results.json"
 # RMSE (0.71, each NaN pixel weighing 1) is within this loose target.
 "$shadelab" compare "$scene" --shading "" --variant "$(dirname "$0")/data/variants/nan_left_half.frag" --tessellations 8 \
   --size 64x64 --frames 1 --sweep-light 0 --target-error 0.9 --quiet --no-charts --out "$out/nan" >"$out.log" 2>&1 || { cat "$out.log"; fail "nan sweep"; }
-nan_row=$(grep "^highlight,nan_left_half,8," "$out/nan/results.csv")
-[ "$(echo "$nan_row" | awk -F, '{print ($NF > 100)}')" = 1 ] || fail "NaN pixels not counted: $nan_row"
+nan_row=$(columns "$out/nan/results.csv" scene shading tessellation nonfinite_pixels compared_pixels) || fail "CSV columns"
+nan_row=$(echo "$nan_row" | grep "^highlight,nan_left_half,8,")
+[ "$(echo "$nan_row" | awk -F, '{print ($4 > 100 && $4 < $5)}')" = 1 ] || fail "NaN pixels not counted (nonfinite, compared): $nan_row"
 grep -q "highlight        none of the swept configurations meets the target" "$out.log" || { cat "$out.log"; fail "a variant with NaN was recommended"; }
 # A variant is named by its file, and the report escapes the name wherever it shows it (an image's
 # caption once held it raw, so a file named like a tag became one).
@@ -88,7 +98,8 @@ mkdir -p "$out/mixed-scene"; printf '{"objects": [{"mesh": {"primitive": "sphere
   {"mesh": {"file": "%s"}, "translate": [1.2, 0, 0]}]}' "$(cd "$(dirname "$obj")" && pwd)/icosphere.obj" >"$out/mixed-scene/both.json"
 "$shadelab" compare "$out/mixed-scene/both.json" --shading phong --tessellations 8,16,32 --details 1,1/4 --size 64x64 --frames 1 \
   --sweep-light 0 --quiet --no-charts --out "$out/mixed-scene/run" >"$out.log" 2>&1 || { cat "$out.log"; fail "mixed sweep exited $?"; }
-cut -d, -f1-4 "$out/mixed-scene/run/results.csv" | tail -n +2 | tr '\n' ' ' | grep -qx "both,phong,8,0.25 both,phong,16,1 both,phong,32,1 " ||
-  fail "mixed steps: $(cut -d, -f1-4 "$out/mixed-scene/run/results.csv" | tr '\n' ' ')"
+steps=$(columns "$out/mixed-scene/run/results.csv" scene shading tessellation detail) || fail "CSV columns"
+steps=$(echo "$steps" | tail -n +2 | tr '\n' ' ')
+[ "$steps" = "both,phong,8,0.25 both,phong,16,1 both,phong,32,1 " ] || fail "mixed steps: $steps"
 grep -q "phong at tessellation 128 with meshes from files as authored" "$out/mixed-scene/run/results.csv" || fail "mixed reference"
 echo ok
