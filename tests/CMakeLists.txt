@@ -60,7 +60,8 @@ set(SHADELAB_GPU_SHARDS 4)
 math(EXPR last_shard "${SHADELAB_GPU_SHARDS} - 1")
 foreach(shard RANGE ${last_shard})
   add_test(NAME gpu.shard${shard} COMMAND shadelab_gpu_tests)
-  set_tests_properties(gpu.shard${shard} PROPERTIES LABELS gpu
+  # COST 40: among the first to start on a fresh clone (a shard takes 30-90 s under the asan preset).
+  set_tests_properties(gpu.shard${shard} PROPERTIES LABELS gpu COST 40
     ENVIRONMENT "GTEST_TOTAL_SHARDS=${SHADELAB_GPU_SHARDS};GTEST_SHARD_INDEX=${shard}")
 endforeach()
 

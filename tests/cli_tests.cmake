@@ -50,7 +50,7 @@ add_test(NAME cli.write_failure_keeps_old COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wr
 # COST: the longest tests start first on a fresh clone (ctest orders by the last run's times after that).
 set_tests_properties(cli.write_failure_keeps_old PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120 COST 30)
 add_test(NAME cli.kill_during_write COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_write.sh $<TARGET_FILE:shadelab> ${OUT} 20 29)
-set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 200 COST 60)
+set_tests_properties(cli.kill_during_write PROPERTIES ENVIRONMENT "${SHADELAB_TEST_ENV}" LABELS cli TIMEOUT 120 COST 20)
 # Ctrl-C and SIGTERM: compare and bench stop at the next configuration and write what is done, marked
 # incomplete (exit 130, 143); --merge refuses such a shard; render leaves no temporary or partial file.
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:shadelab>

@@ -4,11 +4,14 @@
 # random times:
 #   - half of them across the whole run of a 4096x4096 render;
 #   - half of them while the PNG is being written. The write is a few ms of a 2 s run, which kills
-#     across the run seldom hit, so in these runs (1024x1024, to be quicker) strace holds each write
-#     and fsync for 0.25 s, and the kill comes 0 to 0.6 s after the write has begun (a temporary file
-#     appeared, or the target changed): before the rename (the old bytes stay, and the temporary file
-#     is left), or after it, during the folder's fsync (the new PNG is whole). A write that truncated
-#     the target first, as fopen("wb") does, is caught there.
+#     across the run seldom hit, so in these runs (1024x1024, to be quicker) strace holds each fsync,
+#     and the first write of each thread, for 0.25 s, and the kill comes 0 to 0.6 s after the write
+#     has begun (a temporary file appeared, or the target changed): before the rename (the old bytes
+#     stay, and the temporary file is left), or after it, during the folder's fsync (the new PNG is
+#     whole). A write that truncated the target first, as fopen("wb") does, is caught there. The PNG
+#     is the first write of the thread that writes it. Later writes are not held: under
+#     UndefinedBehaviorSanitizer each dynamic-type check writes 16 bytes to a pipe, dozens of them
+#     before the PNG, and holding each would add some 17 s to every run.
 # Each time the target must hash to the old file or to the complete new one (renders are deterministic,
 # so a full run's PNG is what a finished write gives), and the only thing a kill may leave is the
 # temporary file beside the target (.NAME.tmp-XXXXXX).
@@ -24,7 +27,7 @@ trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 sum_of() { sha256sum "$1" | cut -d' ' -f1; }
 now() { date +%s.%N; }
-temp_there() { ls -A "$root/t" | grep -q '^\.keep\.png\.tmp-'; }
+temp_there() { for f in "$root"/t/.keep.png.tmp-*; do [ -e "$f" ] && return 0; done; return 1; }
 writing() { temp_there || ! cmp -s "$root/old.png" "$root/t/keep.png"; }
 export SHADELAB_VALIDATION=0  # nothing a killed render says is read
 
@@ -43,7 +46,8 @@ for delay in $(awk -v seed="$seed" -v n="$runs" -v span="$span" 'BEGIN { srand(s
     w*)
       delay=${delay#w}
       size=1024x1024
-      strace -f -o /dev/null -e trace=write,fsync -e inject=write,fsync:delay_enter=250000 \
+      strace -f --seccomp-bpf -o /dev/null -e trace=write,fsync -e inject=write:delay_enter=250000:when=1 \
+        -e inject=fsync:delay_enter=250000 \
         "$shadelab" render --size $size --output "$root/t/keep.png" >/dev/null 2>&1 &
       tracer=$!
       sleep 0.05; pid=$(pgrep -P "$tracer")
