@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "mesh/normals.h"
@@ -9,8 +10,6 @@
 
 namespace shadelab {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool finite(const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -28,7 +27,7 @@ double max_angle_error_deg(const Mesh& mesh, Expected expected) {
     double worst = 0;
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
         const double c = glm::dot(glm::normalize(glm::dvec3(mesh.normals[v])), expected(v));
-        worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi);
+        worst = std::max(worst, std::acos(std::clamp(c, -1.0, 1.0)) * 180 / std::numbers::pi);
     }
     return worst;
 }
@@ -143,7 +142,7 @@ TEST(VertexNormals, ALargeFanInATiltedPlaneHasItsPlanesNormalBelowTheCrease) {
     Mesh fan;
     fan.positions.emplace_back(0, 0, 0);
     for (int i = 0; i < k; ++i) {
-        const double a = 2 * kPi * i / k;
+        const double a = 2 * std::numbers::pi * i / k;
         fan.positions.emplace_back(glm::vec3(std::cos(a) * u + std::sin(a) * w));
     }
     for (int i = 0; i < k; ++i) fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % k)});
@@ -171,18 +170,18 @@ TEST(VertexNormals, ACreasedConesApexAveragesTheFacesWithinTheCreaseOfEachFace) 
             SCOPED_TRACE("k " + std::to_string(k) + " J " + std::to_string(J));
             Mesh cone;
             cone.positions.emplace_back(0, 0, 1);
-            for (int i = 0; i < k; ++i) cone.positions.emplace_back(std::cos(2 * kPi * i / k), std::sin(2 * kPi * i / k), 0);
+            for (int i = 0; i < k; ++i) cone.positions.emplace_back(std::cos(2 * std::numbers::pi * i / k), std::sin(2 * std::numbers::pi * i / k), 0);
             for (int i = 0; i < k; ++i) cone.indices.insert(cone.indices.end(), {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % k)});
-            const double r = std::cos(kPi / k);
-            const double crease = glm::degrees(std::acos((std::cos(2 * kPi * (J + 0.5) / k) + r * r) / (1 + r * r)));
+            const double r = std::cos(std::numbers::pi / k);
+            const double crease = glm::degrees(std::acos((std::cos(2 * std::numbers::pi * (J + 0.5) / k) + r * r) / (1 + r * r)));
             compute_vertex_normals(cone, NormalMode::Angle, crease);
             // A rim vertex has two faces, d = 1 apart: a copy for each but at J = 0.
             ASSERT_EQ(cone.positions.size(), size_t(J == 0 ? 3 * k : 2 * k));
             double horizontal = 0;
-            for (int d = -J; d <= J; ++d) horizontal += std::cos(2 * kPi * d / k);
+            for (int d = -J; d <= J; ++d) horizontal += std::cos(2 * std::numbers::pi * d / k);
             const glm::dvec2 side = glm::normalize(glm::dvec2(horizontal, (2 * J + 1) * r));
             for (int i = 0; i < k; ++i) {
-                const double a = 2 * kPi * (i + 0.5) / k;
+                const double a = 2 * std::numbers::pi * (i + 0.5) / k;
                 // The rim is floats: each face normal tilts by up to about 2 * 6e-8 / (2 sin(pi / k)),
                 // 3e-5 at k = 3000, and so does their average.
                 expect_near(cone.normals[cone.indices[3 * i]], {side.x * std::cos(a), side.x * std::sin(a), side.y}, 5e-5);
@@ -200,7 +199,7 @@ TEST(VertexNormals, AFoldedFanSplitsItsCentreInTwoOnly) {
     Mesh fan;
     fan.positions.emplace_back(0, 0, 0);
     for (int i = 0; i <= 2 * k; ++i) {
-        const double a = kPi * i / k;
+        const double a = std::numbers::pi * i / k;
         fan.positions.push_back(i <= k ? glm::vec3(std::cos(a), std::sin(a), 0) : glm::vec3(std::cos(a), 0, std::sin(a)));
     }
     for (int i = 0; i < 2 * k; ++i) fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + i), uint32_t(2 + i)});

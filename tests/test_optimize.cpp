@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <numbers>
 #include <vector>
 
 #include "mesh/optimize.h"
@@ -14,14 +15,12 @@
 namespace shadelab {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // k triangles around an apex, given in a stride of 7 (k not a multiple of 7): every triangle once,
 // none beside the one before.
 Mesh strided_fan(int k) {
     Mesh fan;
     fan.positions.emplace_back(0, 0, 1);
-    for (int i = 0; i < k; ++i) fan.positions.emplace_back(std::cos(2 * kPi * i / k), std::sin(2 * kPi * i / k), 0);
+    for (int i = 0; i < k; ++i) fan.positions.emplace_back(std::cos(2 * std::numbers::pi * i / k), std::sin(2 * std::numbers::pi * i / k), 0);
     for (int t = 0; t < k; ++t) {
         const int j = int(int64_t(t) * 7 % k);
         fan.indices.insert(fan.indices.end(), {0u, uint32_t(1 + j), uint32_t(1 + (j + 1) % k)});

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <tuple>
 
 #include <sys/resource.h>
@@ -22,8 +23,6 @@
 
 namespace shadelab {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 using Field = std::function<glm::dvec3(const glm::dvec3&)>;  // analytic normal at a surface point
 using Surface = std::function<double(const glm::dvec3&)>;    // distance-like residual, 0 on the surface
@@ -111,8 +110,8 @@ TEST(Sphere, PolesOnYAndFineVolumeNearAnalytic) {
     for (const glm::vec3& p : mesh.positions) poles += (p == glm::vec3(0, 1, 0)) + (p == glm::vec3(0, -1, 0));
     EXPECT_EQ(poles, 2);
     // An inscribed polyhedron has a little less volume than the ball: within 0.2% at 128 x 64.
-    EXPECT_NEAR(volume(mesh), 4 * kPi / 3, 4 * kPi / 3 * 2e-3);
-    EXPECT_LT(volume(mesh), 4 * kPi / 3);
+    EXPECT_NEAR(volume(mesh), 4 * std::numbers::pi / 3, 4 * std::numbers::pi / 3 * 2e-3);
+    EXPECT_LT(volume(mesh), 4 * std::numbers::pi / 3);
 }
 
 TEST(Icosphere, CountsFollowTheSubdivisions) {
@@ -187,7 +186,7 @@ TEST(Torus, OnTheSurfaceWithAnalyticNormals) {
 TEST(Torus, FineVolumeNearAnalytic) {
     // 2 pi^2 R r^2; the inscribed mesh is within 0.5% at 96 x 48.
     const Mesh mesh = make_torus(1.0, 0.4, 96, 48);
-    const double expected = 2 * kPi * kPi * 1.0 * 0.4 * 0.4;
+    const double expected = 2 * std::numbers::pi * std::numbers::pi * 1.0 * 0.4 * 0.4;
     EXPECT_NEAR(volume(mesh), expected, expected * 5e-3);
 }
 

@@ -90,7 +90,7 @@ const BenchResult* find(const std::vector<BenchResult>& rs, const std::string& g
     return nullptr;
 }
 
-void draw_charts(const std::filesystem::path& out) {
+void draw_bench_charts(const std::filesystem::path& out) {
     const std::filesystem::path script = find_tool_script("bench_chart.py", "SHADELAB_BENCH_CHART");
     if (script.empty()) return;
     const int status = run_tool_script(script, {out / "bench.json", out});
@@ -262,7 +262,7 @@ int run_bench_into(const BenchArgs& a, const BenchPlan& plan, const std::vector<
     write_file(out / "table.txt", table);
     write_file(out / "bench.json", j.dump(2) + "\n");
     std::fflush(stdout);  // the chart script writes to the same stdout
-    if (!a.no_charts) draw_charts(out);
+    if (!a.no_charts) draw_bench_charts(out);
     if (const int signal = interrupt_signal(); signal && done < total) {
         std::fprintf(stderr, "shadelab: interrupted by %s after %zu of %zu runs: %s holds those, marked \"complete\": false\n",
                      signal == SIGINT ? "SIGINT" : "SIGTERM", done, total, a.out.c_str());

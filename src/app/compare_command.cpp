@@ -181,7 +181,7 @@ void progress(Progress& p, size_t done, const std::string& group, const std::str
 }
 
 // Draws the charts and the report with Debian's matplotlib; a missing Python or matplotlib is one line.
-void draw_charts(const std::filesystem::path& out) {
+void draw_compare_charts(const std::filesystem::path& out) {
     const std::filesystem::path script = find_tool_script("charts.py", "SHADELAB_CHARTS");
     if (script.empty()) return;
     // Exit 3: no matplotlib, which the script has said in its one line; the report is written without charts.
@@ -194,7 +194,7 @@ void draw_charts(const std::filesystem::path& out) {
 void write_outputs(const std::filesystem::path& out, const nlohmann::json& doc, const std::vector<Row>& rows, bool charts) {
     write_csv(out / "results.csv", rows);
     write_file(out / "results.json", doc.dump(1) + "\n");
-    if (charts) draw_charts(out);
+    if (charts) draw_compare_charts(out);
 }
 
 

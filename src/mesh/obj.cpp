@@ -54,7 +54,7 @@ std::string one_line(const std::string& text) {
 
 // Bounds, so that a hostile file is refused at once instead of being read into gigabytes of memory:
 // a million-triangle OBJ is about 60 MiB, and no real OBJ statement is anywhere near 64 KiB long.
-constexpr std::streamoff kMaxFileBytes = std::streamoff(512) << 20;
+constexpr std::streamoff kMaxObjBytes = std::streamoff(512) << 20;
 constexpr size_t kMaxLineBytes = 64u << 10;
 
 std::string read_file(const fs::path& path, const std::string& name) {
@@ -68,7 +68,7 @@ std::string read_file(const fs::path& path, const std::string& name) {
     if (!in) fail(name, std::string("cannot open: ") + std::strerror(errno));
     const std::streamoff size = in.tellg();
     if (size < 0) fail(name, "cannot be read");
-    if (size > kMaxFileBytes) fail(name, "too large: " + std::to_string(size >> 20) + " MiB, at most 512 MiB");
+    if (size > kMaxObjBytes) fail(name, "too large: " + std::to_string(size >> 20) + " MiB, at most 512 MiB");
     std::string text(static_cast<size_t>(size), '\0');
     in.seekg(0);
     if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) fail(name, "cannot be read");
@@ -398,7 +398,7 @@ Mesh load_obj(const fs::path& path) {
 }
 
 Mesh parse_obj(const std::string& text, const std::string& name) {
-    if (text.size() > size_t(kMaxFileBytes)) fail(name, "too large: at most 512 MiB");
+    if (text.size() > size_t(kMaxObjBytes)) fail(name, "too large: at most 512 MiB");
     // A UTF-8 byte order mark (Windows tools write one) is no part of the first statement: left in, it
     // hid the first vertex from both readers, and the faces then pointed past the last.
     if (const std::string encoding = wide_encoding(text); !encoding.empty())

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -14,8 +15,6 @@
 
 namespace shadelab {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void require(bool ok, const std::string& what) {
     if (!ok) throw InputError(what);
@@ -51,8 +50,8 @@ void add_grid(Mesh& mesh, uint32_t first, int cols, int rows) {
 }
 
 glm::dvec3 sphere_point(int ring, int rings, int segment, int segments) {
-    const double theta = kPi * ring / rings;                      // 0 at +Y
-    const double phi = 2 * kPi * (segment % segments) / segments;  // the seam column repeats column 0
+    const double theta = std::numbers::pi * ring / rings;                       // 0 at +Y
+    const double phi = 2 * std::numbers::pi * (segment % segments) / segments;  // the seam column repeats column 0
     return {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
 }
 
@@ -152,10 +151,10 @@ Mesh make_torus(double major, double minor, int segments, int rings) {
     // cross(d/dv, d/du) is outward, so v is the grid's column and u its row.
     Mesh mesh;
     for (int segment = 0; segment <= segments; ++segment) {
-        const double u = 2 * kPi * (segment % segments) / segments;
+        const double u = 2 * std::numbers::pi * (segment % segments) / segments;
         const glm::dvec3 d(std::cos(u), 0, std::sin(u));
         for (int ring = 0; ring <= rings; ++ring) {
-            const double v = 2 * kPi * (ring % rings) / rings;
+            const double v = 2 * std::numbers::pi * (ring % rings) / rings;
             const glm::dvec3 n = std::cos(v) * d + std::sin(v) * glm::dvec3(0, 1, 0);
             add_vertex(mesh, major * d + minor * n, n);
         }

@@ -28,7 +28,7 @@ constexpr double kMaxDepthRange = 1e6;
 constexpr int kMaxSegments = 4096;            // per direction, for sphere and torus
 constexpr int kMaxIcoSubdivisions = 8;        // 20 * 4^8 = 1.3M triangles
 constexpr int kMaxPlaneSubdivisions = 2048;   // 2 * 2048^2 = 8.4M triangles
-constexpr std::size_t kMaxFileBytes = 16u << 20;  // a scene file is a few hundred bytes
+constexpr std::size_t kMaxSceneBytes = 16u << 20;  // a scene file is a few hundred bytes
 
 // The default object: the seed's sphere, finer than the "sphere" primitive's own defaults.
 Object default_object() {
@@ -356,7 +356,7 @@ Scene load_scene(const fs::path& path) {
     for (;;) {
         in.read(buf, sizeof buf);
         text.append(buf, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > kMaxFileBytes) throw InputError(name + ": too large for a scene file (over 16 MiB)");
+        if (text.size() > kMaxSceneBytes) throw InputError(name + ": too large for a scene file (over 16 MiB)");
         if (!in) break;
     }
     if (in.bad()) throw InputError(name + ": cannot read file");
