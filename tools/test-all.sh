@@ -10,13 +10,22 @@ cmake --preset default && cmake --build --preset default && ctest --preset defau
 tools/mutation_test.py build
 cmake --preset asan && cmake --build --preset asan && ctest --preset asan
 cmake --preset fuzz && cmake --build --preset fuzz
-for target in scene obj prepare; do
+# fuzz TARGET: runs one target from its seeds; its exit status goes to build-fuzz/fuzz-TARGET.rc.
+fuzz() {
   # New inputs go to a scratch folder; the committed corpus stays as it is.
-  scratch=build-fuzz/corpus-$target
+  mkdir -p "build-fuzz/corpus-$1"
+  rc=0
+  build-fuzz/tests/fuzz/fuzz_$1 -max_total_time="$fuzz_seconds" -max_len=65536 -timeout=10 \
+    -artifact_prefix="build-fuzz/crash-$1-" "build-fuzz/corpus-$1" "tests/fuzz/corpus/$1" >"build-fuzz/fuzz-$1.log" 2>&1 || rc=$?
+  echo $rc >"build-fuzz/fuzz-$1.rc"
+}
+rm -f build-fuzz/fuzz-*.rc
+# Each target is one process on one core: two run side by side, so each still has a core to itself.
+fuzz scene & fuzz obj & wait
+fuzz prepare
+for target in scene obj prepare; do
   log=build-fuzz/fuzz-$target.log
-  mkdir -p "$scratch"
-  if ! build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -timeout=10 \
-      -artifact_prefix=build-fuzz/crash-$target- "$scratch" tests/fuzz/corpus/$target >"$log" 2>&1; then
+  if [ "$(cat "build-fuzz/fuzz-$target.rc")" != 0 ]; then
     tail -n 40 "$log"; echo "fuzz_$target failed: $log"; exit 1
   fi
   # A target that sees only its harness's coverage loads a few dozen counters: its libraries were
