@@ -233,7 +233,7 @@ GlslResult compile_glsl_bounded(const std::string& source, const std::string& na
 
 int run_compile_child(int argc, char** argv) {
     if (argc != 4) return kBadRequest;
-    const size_t mib = std::strtoull(argv[2], nullptr, 10);
+    [[maybe_unused]] const size_t mib = std::strtoull(argv[2], nullptr, 10);  // the address-space bound, not set under ASan
     const double seconds = std::strtod(argv[3], nullptr);
 #ifndef SHADELAB_ASAN
     const rlimit memory{rlim_t(mib) << 20, rlim_t(mib) << 20};
