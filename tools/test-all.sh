@@ -1,13 +1,14 @@
 #!/bin/sh
 # Every test: the suite on the default build, the mutation harness on it (every break of the lighting
-# contract in tools/mutation_test.py must fail a test), each libFuzzer target for a bounded time
-# (FUZZ_SECONDS, 60), and the suite again under AddressSanitizer and UndefinedBehaviorSanitizer.
+# contract in tools/mutation_test.py must fail a test), the suite again under AddressSanitizer and
+# UndefinedBehaviorSanitizer, and each libFuzzer target for a bounded time (FUZZ_SECONDS, 60).
 set -eu
 cd "$(dirname "$0")/.."
 fuzz_seconds=${FUZZ_SECONDS:-60}
 
 cmake --preset default && cmake --build --preset default && ctest --preset default
 tools/mutation_test.py build
+cmake --preset asan && cmake --build --preset asan && ctest --preset asan
 cmake --preset fuzz && cmake --build --preset fuzz
 # fuzz TARGET: runs one target from its seeds; its exit status goes to build-fuzz/fuzz-TARGET.rc.
 fuzz() {
@@ -21,14 +22,7 @@ fuzz() {
 rm -f build-fuzz/fuzz-*.rc
 # Each target is one process on one core: two run side by side, so each still has a core to itself.
 fuzz scene & fuzz obj & wait
-# fuzz_prepare alone would leave the other core idle: the asan tree builds there meanwhile, niced so
-# that the fuzzer keeps its own core. Its log: build-asan/build-beside-fuzz.log; the build below
-# finishes it, and shows any error again.
-cmake --preset asan
-nice -n 19 cmake --build --preset asan >build-asan/build-beside-fuzz.log 2>&1 &
-asan_build=$!
 fuzz prepare
-wait "$asan_build" || true
 for target in scene obj prepare; do
   log=build-fuzz/fuzz-$target.log
   if [ "$(cat "build-fuzz/fuzz-$target.rc")" != 0 ]; then
@@ -44,5 +38,4 @@ for target in scene obj prepare; do
   fi
   echo "fuzz_$target: $counters counters (floor $floor); $(grep -E '^#[0-9]+' "$log" | tail -n 1)"
 done
-cmake --build --preset asan && ctest --preset asan
 echo "all tests passed"
