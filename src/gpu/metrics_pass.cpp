@@ -108,22 +108,6 @@ struct Input {
     const RenderTarget* target;
 };
 
-VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stage,
-                                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = src_stage;
-    b.srcAccessMask = src_access;
-    b.dstStageMask = dst_stage;
-    b.dstAccessMask = dst_access;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    return b;
-}
-
 void barriers(VkCommandBuffer cmd, const std::vector<VkImageMemoryBarrier2>& images, const VkMemoryBarrier2& memory) {
     VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dep.memoryBarrierCount = 1;
@@ -143,10 +127,10 @@ void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Inpu
     if (partials) vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
     std::vector<VkImageMemoryBarrier2> images;
     for (const Input& in : inputs)
-        images.push_back(image_barrier(in.image->image, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
-    images.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+    images.push_back(image_barrier(p.heat.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
     barriers(cmd, images,
              {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -158,9 +142,9 @@ void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Inpu
 void end_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs) {
     std::vector<VkImageMemoryBarrier2> images;
     for (const Input& in : inputs)
-        images.push_back(image_barrier(in.image->image, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                        0, frame_next_stage(*in.target), frame_next_access(*in.target)));
-    images.push_back(image_barrier(p.heat.image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    images.push_back(image_barrier(p.heat.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                    VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));
     barriers(cmd, images,

@@ -48,6 +48,11 @@ void destroy_image(const Context& ctx, Image& image);
 // Records `record` into a fresh command buffer, submits it and waits for it to finish.
 void immediate_submit(const Context& ctx, const std::function<void(VkCommandBuffer)>& record);
 
+// One image's layout change and dependency (mip 0, layer 0), to record alone or with others.
+VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                                    VkAccessFlags2 dst_access);
+
 // A layout transition of a whole colour or depth image, as one synchronization2 barrier.
 void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                       VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
