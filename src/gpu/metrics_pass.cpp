@@ -72,16 +72,7 @@ void create_layouts(const Context& ctx, MetricsPass& p) {
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &p.layout));
 
     const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 6}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}};
-    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool.maxSets = 1;
-    pool.poolSizeCount = uint32_t(sizes.size());
-    pool.pPoolSizes = sizes.data();
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &p.pool));
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = p.pool;
-    alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = &p.set_layout;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &p.set));
+    create_single_set(ctx, sizes, p.set_layout, p.pool, p.set);
 }
 
 // `images` (binding, image) and the buffers into the set; a binding not given keeps what it held, which

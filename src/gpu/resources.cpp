@@ -169,6 +169,20 @@ void immediate_submit(const Context& ctx, const std::function<void(VkCommandBuff
     vkFreeCommandBuffers(ctx.device, ctx.command_pool, 1, &cmd);
 }
 
+void create_single_set(const Context& ctx, std::span<const VkDescriptorPoolSize> sizes, VkDescriptorSetLayout layout,
+                       VkDescriptorPool& pool, VkDescriptorSet& set) {
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = 1;
+    info.poolSizeCount = uint32_t(sizes.size());
+    info.pPoolSizes = sizes.data();
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &info, nullptr, &pool));
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &layout;
+    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &set));
+}
+
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                                     VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
                                     VkAccessFlags2 dst_access) {

@@ -1,6 +1,7 @@
 // Buffers, images and one-off command submission.
 #pragma once
 #include <functional>
+#include <span>
 
 #include <vulkan/vulkan.h>
 
@@ -47,6 +48,10 @@ void destroy_image(const Context& ctx, Image& image);
 
 // Records `record` into a fresh command buffer, submits it and waits for it to finish.
 void immediate_submit(const Context& ctx, const std::function<void(VkCommandBuffer)>& record);
+
+// A descriptor pool that holds one set of `layout` (with `sizes` descriptors), and that set.
+void create_single_set(const Context& ctx, std::span<const VkDescriptorPoolSize> sizes, VkDescriptorSetLayout layout,
+                       VkDescriptorPool& pool, VkDescriptorSet& set);
 
 // One image's layout change and dependency (mip 0, layer 0), to record alone or with others.
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,

@@ -267,16 +267,7 @@ GpuScene upload_scene(const Context& ctx, const PipelineLayout& layout, const Pr
 
         // Two storage buffers: the objects, and the probe's where one is attached (attach_probe).
         std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}}};
-        VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        pool.maxSets = 1;
-        pool.poolSizeCount = uint32_t(sizes.size());
-        pool.pPoolSizes = sizes.data();
-        VK_CHECK(vkCreateDescriptorPool(ctx.device, &pool, nullptr, &g.pool));
-        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        alloc.descriptorPool = g.pool;
-        alloc.descriptorSetCount = 1;
-        alloc.pSetLayouts = &layout.set_layout;
-        VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &g.set));
+        create_single_set(ctx, sizes, layout.set_layout, g.pool, g.set);
 
         VkDescriptorBufferInfo frame_info{g.frame.buffer, 0, VK_WHOLE_SIZE};
         VkDescriptorBufferInfo objects_info{g.objects.buffer, 0, VK_WHOLE_SIZE};
