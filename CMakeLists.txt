@@ -80,6 +80,7 @@ add_library(shadelab_core STATIC
   src/gpu/context.cpp
   src/gpu/resources.cpp
   src/gpu/pipelines.cpp
+  src/gpu/pipeline_store.cpp
   src/gpu/scene_gpu.cpp
   src/gpu/frame.cpp
   src/gpu/glsl_compiler.cpp

@@ -48,7 +48,7 @@ gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit)
 
 # Readback tests: render on the Vulkan device (lavapipe) and compare every pixel with the CPU oracle.
 add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_reference.cpp test_compare.cpp test_detail.cpp test_bench_gpu.cpp
-  test_device_limits.cpp test_probe_gpu.cpp test_metrics_pass.cpp oracle_check.cpp gpu_test_env.cpp)
+  test_device_limits.cpp test_probe_gpu.cpp test_metrics_pass.cpp test_pipeline_store.cpp oracle_check.cpp gpu_test_env.cpp)
 # shadelab_view for the viewer's heat map on the CPU (view/heatmap.h), the oracle of its compute shader.
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core shadelab_view GTest::gtest)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each

@@ -9,6 +9,7 @@
 namespace shadelab::test {
 namespace {
 Context* g_context = nullptr;
+PipelineStore* g_pipelines = nullptr;
 }
 
 Context& gpu() {
@@ -17,6 +18,11 @@ Context& gpu() {
         g_context = new Context(create_context({std::getenv("SHADELAB_DEVICE") ? std::getenv("SHADELAB_DEVICE") : "", true, {}, {}}));
     }
     return *g_context;
+}
+
+PipelineStore& pipelines() {
+    if (!g_pipelines) g_pipelines = new PipelineStore(create_pipeline_store(gpu()));
+    return *g_pipelines;
 }
 
 std::string output_dir() {
@@ -50,6 +56,10 @@ int main(int argc, char** argv) {
     }
     ::testing::InitGoogleTest(&argc, argv);
     int result = RUN_ALL_TESTS();
+    if (shadelab::test::g_pipelines) {
+        shadelab::destroy_pipeline_store(*shadelab::test::g_context, *shadelab::test::g_pipelines);
+        delete shadelab::test::g_pipelines;
+    }
     if (shadelab::test::g_context) {
         shadelab::destroy_context(*shadelab::test::g_context);
         delete shadelab::test::g_context;

@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "gpu/context.h"
+#include "gpu/pipeline_store.h"
 
 namespace shadelab::test {
 
 // The process's context, created on first use with validation on.
 Context& gpu();
+// The process's pipeline store on that context, as compare has one for its run: for the tests of the
+// sweep, which draw the same variants over and over.
+PipelineStore& pipelines();
 
 // Where failing tests write their images (SHADELAB_TEST_OUT, else the working directory).
 std::string output_dir();

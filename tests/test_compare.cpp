@@ -34,6 +34,7 @@ protected:
         s.width = s.height = 128;
         s.timing.min_frames = 1;
         s.timing.max_ms = 20;  // these tests check no time: enough to time, not to settle
+        s.pipelines = &test::pipelines();  // as compare's run has one
         return s;
     }
     // Accuracy and speed, as compare measures them.

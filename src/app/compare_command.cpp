@@ -17,6 +17,7 @@
 #include "compare/results.h"
 #include "gpu/glsl_child.h"
 #include "gpu/metrics_pass.h"
+#include "gpu/pipeline_store.h"
 #include "mesh/lod.h"
 #include "util/error.h"
 #include "util/files.h"
@@ -436,6 +437,9 @@ int run_sweep(const CompareArgs& a, const std::filesystem::path& out) {
         else if (a.metrics == "gpu")
             pass = create_metrics_pass(ctx, {settings.width, settings.height});
         settings.metrics = pass.layout ? &pass : nullptr;
+        PipelineStore pipelines = create_pipeline_store(ctx);
+        const AtScopeEnd destroy_pipelines{[&] { destroy_pipeline_store(ctx, pipelines); }};
+        settings.pipelines = &pipelines;
         metrics = settings.metrics ? "gpu" : "cpu";
         std::map<std::pair<size_t, std::string>, Reference> cache;  // (scene, model) -> reference
         std::set<size_t> timed;  // the scenes with a configuration here: each is timed, after its accuracy, as one more step

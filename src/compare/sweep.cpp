@@ -18,6 +18,7 @@ RenderOptions options_for(const Variant& v, const SweepSettings& s, bool ids, ui
     o.shading = v.shading;
     o.terms = terms;
     o.write_ids = ids;
+    o.pipelines = s.pipelines;
     if (!v.frag.empty()) o.frag_spirv = ids ? v.frag_ids : v.frag;
     return o;
 }

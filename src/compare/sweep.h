@@ -34,6 +34,9 @@ struct SweepSettings {
     // pass (gpu/metrics_pass.h), of the sweep's size, from the frames where they lie; or, where it is
     // null, on the CPU after a readback (image/metrics.h), the oracle the pass is held to.
     MetricsPass* metrics = nullptr;
+    // Where every renderer of the sweep takes its pipeline (RenderOptions::pipelines): each is built once
+    // for the run, not once for each picture. Null: each renderer builds its own.
+    PipelineStore* pipelines = nullptr;
 };
 
 // A rendered picture, and its specular-only twin's highlight; measured against a reference where it has one.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gpu/pipeline_store.h"
 #include "util/error.h"
 #include "util/scope.h"
 
@@ -15,7 +16,8 @@ namespace {
 VkPipeline build_renderer_pipeline(const Renderer& r, const SceneConstants& constants) {
     const RenderOptions& o = r.options;
     PipelineKey key{o.shading, int(r.scene.scene.lights.size()), o.terms, o.write_ids, o.probe, o.color_format, constants};
-    return create_pipeline(*r.ctx, r.layout, key, ShaderCode{o.vert_spirv, o.frag_spirv});
+    const ShaderCode code{o.vert_spirv, o.frag_spirv};
+    return o.pipelines ? store_pipeline(*r.ctx, *o.pipelines, key, code) : create_pipeline(*r.ctx, r.layout, key, code);
 }
 
 // What a pipeline for the scene as it stands is specialised to: its eye, lights and material where
@@ -91,7 +93,7 @@ Renderer create_renderer(Context& ctx, PreparedScene scene, const RenderOptions&
     r.scene = std::move(scene);
     r.options = options;
     try {
-        r.layout = create_pipeline_layout(ctx);
+        r.layout = options.pipelines ? options.pipelines->layout : create_pipeline_layout(ctx);
         r.constants = scene_constants(r);
         r.pipeline = build_renderer_pipeline(r, r.constants);
         const double aspect = double(options.width) / double(options.height);
@@ -123,8 +125,10 @@ void destroy_renderer(Renderer& r) {
     destroy_queries(ctx, r.queries);
     destroy_target_and_readback(r);
     destroy_gpu_scene(ctx, r.gpu);
-    if (r.pipeline) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
-    destroy_pipeline_layout(ctx, r.layout);
+    if (!r.options.pipelines) {
+        if (r.pipeline) vkDestroyPipeline(ctx.device, r.pipeline, nullptr);
+        destroy_pipeline_layout(ctx, r.layout);
+    }
     r = Renderer{};
 }
 
@@ -150,7 +154,7 @@ void update_uniforms(Renderer& r) {
     const SceneConstants constants = scene_constants(r);
     if (constants == r.constants) return;
     VkPipeline pipeline = build_renderer_pipeline(r, constants);  // the old one stays if this throws
-    vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
+    if (!r.options.pipelines) vkDestroyPipeline(r.ctx->device, r.pipeline, nullptr);
     r.pipeline = pipeline;
     r.constants = constants;
 }

@@ -9,6 +9,8 @@
 
 namespace shadelab {
 
+struct PipelineStore;
+
 struct RenderOptions {
     uint32_t width = 512;
     uint32_t height = 512;
@@ -39,14 +41,19 @@ struct RenderOptions {
     bool metrics_input = false;
     std::vector<uint32_t> vert_spirv;  // run-time compiled replacements for the variant's shaders
     std::vector<uint32_t> frag_spirv;  // (gpu/glsl_compiler.h); empty keeps the embedded ones
+    // Where set, the pipeline and its layout are taken from this store (gpu/pipeline_store.h), built
+    // there the first time, and left there by destroy_renderer: for a run that draws the same variants
+    // many times, as compare does. It must outlive the renderer. Null: the renderer builds and owns its own,
+    // as `bench` needs for its set-up time. The picture is the same.
+    PipelineStore* pipelines = nullptr;
 };
 
 struct Renderer {
     Context* ctx = nullptr;
     PreparedScene scene;
     RenderOptions options;
-    PipelineLayout layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    PipelineLayout layout;                // options.pipelines' where set
+    VkPipeline pipeline = VK_NULL_HANDLE;  // likewise
     SceneConstants constants;  // what `pipeline` was specialised to
     GpuScene gpu;
     RenderTarget target;
