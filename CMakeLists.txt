@@ -144,7 +144,10 @@ add_executable(shadelab
   src/app/bench_command.cpp
   src/app/view_command.cpp
   src/util/allocator.cpp)
-set_source_files_properties(src/app/main.cpp PROPERTIES COMPILE_DEFINITIONS "SHADELAB_VERSION=\"${PROJECT_VERSION}\"")
+target_compile_definitions(shadelab PRIVATE "SHADELAB_VERSION=\"${PROJECT_VERSION}\"")
+# Every command's file includes CLI11, which is header-only: as one translation unit the five are
+# compiled in about 25 CPU-s at -O2, against 70 one by one.
+set_target_properties(shadelab PROPERTIES UNITY_BUILD ON)
 target_link_libraries(shadelab PRIVATE shadelab_core shadelab_view)
 shadelab_warnings(shadelab)
 install(TARGETS shadelab RUNTIME DESTINATION bin)
