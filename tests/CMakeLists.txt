@@ -27,6 +27,7 @@ add_executable(shadelab_unit_tests
   test_metrics.cpp
   test_compare_cpu.cpp
   test_timing.cpp
+  test_size.cpp
   test_auto_tessellation.cpp
   test_glsl.cpp
   test_flat_mesh.cpp
