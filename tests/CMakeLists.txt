@@ -52,6 +52,10 @@ add_executable(shadelab_gpu_tests test_readback.cpp test_stability.cpp test_refe
   test_device_limits.cpp test_probe_gpu.cpp test_metrics_pass.cpp test_pipeline_store.cpp oracle_check.cpp gpu_test_env.cpp)
 # shadelab_view for the viewer's heat map on the CPU (view/heatmap.h), the oracle of its compute shader.
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_core shadelab_view GTest::gtest)
+# Each test binary is built as a unity build, in batches of 8 files: they share GoogleTest's, GLM's and
+# Vulkan's headers, which are most of each file's compile. The libraries stay file by file, which the
+# mutation harness needs (tools/mutation_test.py rebuilds the one file it mutates).
+set_target_properties(shadelab_unit_tests shadelab_gpu_tests PROPERTIES UNITY_BUILD ON)
 # Four processes of gtest's own sharding (each runs every fourth test), not a process per test: each
 # process creates a Vulkan instance and device with the validation layer (0.2-0.4 s), which was over
 # three quarters of these tests' time when each of the 142 had a process of its own (59 s of CPU against
