@@ -105,9 +105,9 @@ done_n=$(json "$f" 'd["done"]')
 no_leftovers "$root"
 
 # render: SIGINT at seeded times across a 1024x1024 render over an old PNG, and inside its write
-# (strace holds each thread's first write, which is the PNG's, and each fsync, as kill_write.sh
-# does): exit 130 (or 0, if it had finished), the old bytes or the complete PNG, and never a
-# temporary file. The signal's default action would have left the temporary file of a write it cut short.
+# (hold_writes.sh holds the PNG's write and each fsync): exit 130 (or 0, if it had finished), the old
+# bytes or the complete PNG, and never a temporary file. The signal's default action would have left
+# the temporary file of a write it cut short.
 $shadelab render --size 16x16 --output "$root/old.png" || fail "the old render"
 $shadelab render --size 1024x1024 --output "$root/new.png" || fail "the full render"
 old=$(sha256sum <"$root/old.png"); new=$(sha256sum <"$root/new.png")
@@ -116,8 +116,8 @@ for delay in 0.3 0.9 w0.1 w0.35; do
   cp "$root/old.png" "$root/r/keep.png"
   case $delay in
     w*) delay=${delay#w}
-        env --default-signal=INT strace -f --seccomp-bpf -o /dev/null -e trace=write,fsync \
-          -e inject=write:delay_enter=250000:when=1 -e inject=fsync:delay_enter=250000 "$shadelab_arg" render --size 1024x1024 --output "$root/r/keep.png" >/dev/null 2>"$root/log" &
+        env --default-signal=INT "$(dirname "$0")/hold_writes.sh" "$shadelab_arg" render --size 1024x1024 \
+          --output "$root/r/keep.png" >/dev/null 2>"$root/log" &
         tracer=$!; sleep 0.05; pid=$(pgrep -P "$tracer")
         until ls -A "$root/r" | grep -q tmp- || ! kill -0 "$tracer" 2>/dev/null; do sleep 0.01; done ;;
     *)  $shadelab render --size 1024x1024 --frames 4 --output "$root/r/keep.png" >/dev/null 2>"$root/log" &

@@ -4,14 +4,11 @@
 # random times:
 #   - half of them across the whole run of a 4096x4096 render;
 #   - half of them while the PNG is being written. The write is a few ms of a 2 s run, which kills
-#     across the run seldom hit, so in these runs (1024x1024, to be quicker) strace holds each fsync,
-#     and the first write of each thread, for 0.25 s, and the kill comes 0 to 0.6 s after the write
-#     has begun (a temporary file appeared, or the target changed): before the rename (the old bytes
-#     stay, and the temporary file is left), or after it, during the folder's fsync (the new PNG is
-#     whole). A write that truncated the target first, as fopen("wb") does, is caught there. The PNG
-#     is the first write of the thread that writes it. Later writes are not held: under
-#     UndefinedBehaviorSanitizer each dynamic-type check writes 16 bytes to a pipe, dozens of them
-#     before the PNG, and holding each would add some 17 s to every run.
+#     across the run seldom hit, so in these runs (1024x1024, to be quicker) hold_writes.sh holds the
+#     PNG's write and each fsync for 0.25 s, and the kill comes 0 to 0.6 s after the write has begun (a
+#     temporary file appeared, or the target changed): before the rename (the old bytes stay, and the
+#     temporary file is left), or after it, during the folder's fsync (the new PNG is whole). A write
+#     that truncated the target first, as fopen("wb") does, is caught there.
 # Each time the target must hash to the old file or to the complete new one (renders are deterministic,
 # so a full run's PNG is what a finished write gives), and the only thing a kill may leave is the
 # temporary file beside the target (.NAME.tmp-XXXXXX).
@@ -46,9 +43,7 @@ for delay in $(awk -v seed="$seed" -v n="$runs" -v span="$span" 'BEGIN { srand(s
     w*)
       delay=${delay#w}
       size=1024x1024
-      strace -f --seccomp-bpf -o /dev/null -e trace=write,fsync -e inject=write:delay_enter=250000:when=1 \
-        -e inject=fsync:delay_enter=250000 \
-        "$shadelab" render --size $size --output "$root/t/keep.png" >/dev/null 2>&1 &
+      "$(dirname "$0")/hold_writes.sh" "$shadelab" render --size $size --output "$root/t/keep.png" >/dev/null 2>&1 &
       tracer=$!
       sleep 0.05; pid=$(pgrep -P "$tracer")
       while ! writing && kill -0 "$tracer" 2>/dev/null; do sleep 0.01; done
