@@ -118,11 +118,12 @@ void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Inpu
     if (partials) vkCmdFillBuffer(cmd, p.partials.buffer, 0, VK_WHOLE_SIZE, 0);
     std::vector<VkImageMemoryBarrier2> images;
     for (const Input& in : inputs)
-        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
-    images.push_back(image_barrier(p.heat.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
+        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, frame_layout(*in.target), VK_IMAGE_LAYOUT_GENERAL,
+                                       VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT));
+    images.push_back(image_barrier(p.heat.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT));
     barriers(cmd, images,
              {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
               VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
@@ -133,8 +134,9 @@ void begin_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Inpu
 void end_job(VkCommandBuffer cmd, const MetricsPass& p, const std::vector<Input>& inputs) {
     std::vector<VkImageMemoryBarrier2> images;
     for (const Input& in : inputs)
-        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                       0, frame_next_stage(*in.target), frame_next_access(*in.target)));
+        images.push_back(image_barrier(in.image->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, frame_layout(*in.target),
+                                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0, frame_next_stage(*in.target),
+                                       frame_next_access(*in.target)));
     images.push_back(image_barrier(p.heat.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                    VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));
